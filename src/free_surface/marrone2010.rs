@@ -1,0 +1,76 @@
+//! Marrone et al. (2010) geometric ("umbrella") free-surface test, METHOD §7.1.3, in its 3-D
+//! form (L11') with the MPS normal of eqs. (25)–(27).
+
+use crate::kernel::{LatticeConstants, weight};
+use crate::operators::{Among, Cloud, moment_matrix};
+use crate::particles::Vec3;
+
+/// Below this determinant M_i counts as singular (isolated particle → free surface).
+const SINGULAR_DET: f64 = 1e-12;
+/// Below this |ν_i| the neighbourhood is symmetric: interior (METHOD §7.1.2).
+const SYMMETRIC_NU: f64 = 1e-8;
+
+/// Result of the normal computation (25)–(27).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Normal {
+    /// Outward unit normal.
+    Unit(Vec3),
+    /// |ν_i| vanishes: symmetric neighbourhood, interior.
+    Symmetric,
+    /// M_i is singular (isolated particle).
+    Singular,
+}
+
+/// Outward unit normal n_i of eqs. (25)–(27), `ν_i = −M_i^{-1} b_i`, over all neighbours.
+///
+/// `Normal::Symmetric`: no normal (interior); `Normal::Singular`: M_i cannot be inverted.
+pub fn normal(i: usize, nbrs: &[u32], c: &Cloud, lc: &LatticeConstants) -> Normal {
+    let m = moment_matrix(i, nbrs, c, Among::All, lc);
+    if m.determinant().abs() < SINGULAR_DET {
+        return Normal::Singular;
+    }
+    let Some(minv) = m.try_inverse() else {
+        return Normal::Singular;
+    };
+    let mut b = Vec3::zeros();
+    for &j in nbrs {
+        let r = c.pos[j as usize] - c.pos[i];
+        let d = r.norm();
+        b += r * (weight(d, lc.re) / d);
+    }
+    b /= lc.n0;
+    let nu = -(minv * b);
+    let len = nu.norm();
+    if len < SYMMETRIC_NU {
+        Normal::Symmetric
+    } else {
+        Normal::Unit(nu / len)
+    }
+}
+
+/// Umbrella test (L11'): with `T = r_i + h n_i`, particle i is on the free surface iff no
+/// neighbour lies in the scan region (the cone of half-angle π/4 about n_i near i, the ball
+/// of radius h about T farther out). `h` in metres (METHOD A19: 1.05 l0).
+pub fn umbrella_is_empty(i: usize, n: &Vec3, nbrs: &[u32], c: &Cloud, h: f64) -> bool {
+    let t = c.pos[i] + n * h;
+    let near = std::f64::consts::SQRT_2 * h;
+    nbrs.iter().all(|&j| {
+        let pj = c.pos[j as usize];
+        let rt = pj - t;
+        if (pj - c.pos[i]).norm() >= near {
+            rt.norm() >= h
+        } else {
+            let along = n.dot(&rt);
+            along.abs() + (rt - n * along).norm() >= h
+        }
+    })
+}
+
+/// Marrone surface decision for particle i over all neighbours within the gradient radius.
+pub fn is_surface(i: usize, nbrs: &[u32], c: &Cloud, lc: &LatticeConstants, h: f64) -> bool {
+    match normal(i, nbrs, c, lc) {
+        Normal::Singular => true,
+        Normal::Symmetric => false,
+        Normal::Unit(n) => umbrella_is_empty(i, &n, nbrs, c, h),
+    }
+}

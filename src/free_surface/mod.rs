@@ -1,0 +1,35 @@
+//! Free-surface particles of the PPE (Dirichlet P = 0), METHOD §4.5 (I3):
+//! `n*_i < β n0  AND  MarroneSurface(i)`, both evaluated at the predicted positions r*.
+
+pub mod marrone2010;
+
+use crate::kernel::LatticeConstants;
+use crate::operators::Cloud;
+
+/// Parameters of the Dirichlet test.
+#[derive(Debug, Clone, Copy)]
+pub struct DirichletTest {
+    /// β (0.97).
+    pub beta: f64,
+    /// Apply Marrone's test as the auxiliary condition (I3); false = number density only.
+    pub marrone: bool,
+    /// Marrone scan radius h [m].
+    pub h: f64,
+}
+
+impl DirichletTest {
+    /// Whether particle i gets P = 0. `n_star` is its number density at r* (radius of `nd`),
+    /// `nbrs` its neighbours within the gradient radius `grad` used by Marrone's test.
+    pub fn is_dirichlet(
+        &self,
+        i: usize,
+        n_star: f64,
+        nbrs: &[u32],
+        c: &Cloud,
+        nd: &LatticeConstants,
+        grad: &LatticeConstants,
+    ) -> bool {
+        n_star < self.beta * nd.n0
+            && (!self.marrone || marrone2010::is_surface(i, nbrs, c, grad, self.h))
+    }
+}

@@ -1,0 +1,295 @@
+//! Initial particles from scenario shapes, on the global cubic lattice `l0·(i, j, k)`.
+//!
+//! Fluid shapes (box, sphere, hemisphere, cap) select lattice points; solids (plate, tank) put
+//! `wall_layers` wall layers next to the fluid space and `dummy_layers` dummy layers behind
+//! them (METHOD §4.6), optionally rotated as a rigid body. Overlapping fluid shapes merge;
+//! fluid touching a solid closer than l0/2 is an error.
+
+use crate::particles::{Kind, Vec3};
+use crate::scenario::{Geometry, Rotation, Scenario};
+use nalgebra::{Rotation3, Unit};
+use std::collections::{HashMap, HashSet};
+
+/// Tolerance in lattice units for inclusion tests (points exactly on a boundary).
+const EPS: f64 = 1e-6;
+
+/// The initial particle sets and the simulation box.
+#[derive(Debug, Clone)]
+pub struct Built {
+    /// Fluid positions.
+    pub fluid: Vec<Vec3>,
+    /// Solid positions with kind (wall or dummy).
+    pub solid: Vec<(Vec3, Kind)>,
+    /// Lower corner of the domain.
+    pub domain_min: Vec3,
+    /// Upper corner of the domain.
+    pub domain_max: Vec3,
+}
+
+type Key = [i64; 3];
+
+fn key_of(p: &Vec3, l0: f64) -> Key {
+    [0, 1, 2].map(|a| (p[a] / l0).round() as i64)
+}
+
+fn at(k: Key, l0: f64) -> Vec3 {
+    Vec3::new(k[0] as f64 * l0, k[1] as f64 * l0, k[2] as f64 * l0)
+}
+
+/// Lattice index range covering `[lo, hi]` (inclusive, with tolerance).
+fn range(lo: f64, hi: f64, l0: f64) -> std::ops::RangeInclusive<i64> {
+    ((lo / l0 - EPS).ceil() as i64)..=((hi / l0 + EPS).floor() as i64)
+}
+
+/// Lattice points inside a ball of radius `r` about `c` (strict, METHOD §10.1) with a filter.
+fn ball(c: Vec3, r: f64, l0: f64, keep: impl Fn(&Vec3) -> bool) -> Vec<Key> {
+    let mut out = Vec::new();
+    let rr = (r / l0) * (r / l0) - EPS;
+    for k in range(c.z - r, c.z + r, l0) {
+        for j in range(c.y - r, c.y + r, l0) {
+            for i in range(c.x - r, c.x + r, l0) {
+                let p = at([i, j, k], l0);
+                if ((p - c) / l0).norm_squared() < rr && keep(&p) {
+                    out.push([i, j, k]);
+                }
+            }
+        }
+    }
+    out
+}
+
+fn v3(a: &[f64; 3]) -> Vec3 {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+/// Fluid lattice points of one fluid shape (None for solids).
+fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
+    Some(match g {
+        Geometry::Box { min, max } => {
+            let mut out = Vec::new();
+            for k in range(min[2], max[2], l0) {
+                for j in range(min[1], max[1], l0) {
+                    for i in range(min[0], max[0], l0) {
+                        out.push([i, j, k]);
+                    }
+                }
+            }
+            out
+        }
+        Geometry::Sphere { center, radius } => ball(v3(center), *radius, l0, |_| true),
+        Geometry::Hemisphere { center, radius } => {
+            let c = v3(center);
+            ball(c, *radius, l0, |p| p.z >= c.z - EPS * l0)
+        }
+        Geometry::Cap {
+            base_center,
+            contact_angle_deg,
+            radius,
+            volume,
+        } => {
+            let b = v3(base_center);
+            let th = contact_angle_deg.to_radians();
+            let r = match (radius, volume) {
+                (Some(r), _) => *r,
+                (None, Some(v)) => cap_radius(*v, th),
+                (None, None) => return Some(Vec::new()),
+            };
+            let c = b - Vec3::new(0.0, 0.0, r * th.cos());
+            ball(c, r, l0, |p| p.z >= b.z - EPS * l0)
+        }
+        Geometry::Plate { .. } | Geometry::Tank { .. } => return None,
+    })
+}
+
+/// Sphere radius of a spherical cap of volume `v` and contact angle `theta` [rad].
+pub fn cap_radius(v: f64, theta: f64) -> f64 {
+    let c = theta.cos();
+    (3.0 * v / (std::f64::consts::PI * (2.0 - 3.0 * c + c * c * c))).cbrt()
+}
+
+/// Solid particles of a plate or tank (None for fluid shapes).
+/// Solid particles of one shape and the shape's rotation.
+type SolidShape<'a> = (Vec<(Vec3, Kind)>, &'a Option<Rotation>);
+
+fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
+    let layer_kind = |d: u32, walls: u32| if d <= walls { Kind::Wall } else { Kind::Dummy };
+    match g {
+        Geometry::Plate {
+            center,
+            count,
+            wall_layers,
+            dummy_layers,
+            rotate,
+        } => {
+            let c = v3(center);
+            let mut out = Vec::new();
+            for layer in 0..(wall_layers + dummy_layers) {
+                for j in 0..count[1] as i64 {
+                    for i in 0..count[0] as i64 {
+                        let dx = (i - count[0] as i64 / 2) as f64 * l0;
+                        let dy = (j - count[1] as i64 / 2) as f64 * l0;
+                        let p = c + Vec3::new(dx, dy, -(layer as f64) * l0);
+                        out.push((p, layer_kind(layer + 1, *wall_layers)));
+                    }
+                }
+            }
+            Some((out, rotate))
+        }
+        Geometry::Tank {
+            min,
+            max,
+            wall_layers,
+            dummy_layers,
+            closed,
+            rotate,
+        } => {
+            let lo: Key = [0, 1, 2].map(|a| (min[a] / l0 - EPS).ceil() as i64);
+            let hi: Key = [0, 1, 2].map(|a| (max[a] / l0 + EPS).floor() as i64);
+            let t = (wall_layers + dummy_layers) as i64;
+            let top = if *closed { hi[2] + t } else { hi[2] };
+            let mut out = Vec::new();
+            for k in (lo[2] - t)..=top {
+                for j in (lo[1] - t)..=(hi[1] + t) {
+                    for i in (lo[0] - t)..=(hi[0] + t) {
+                        let idx = [i, j, k];
+                        let d = (0..3)
+                            .map(|a| {
+                                let above = if a == 2 && !*closed {
+                                    0
+                                } else {
+                                    idx[a] - hi[a]
+                                };
+                                (lo[a] - idx[a]).max(above).max(0)
+                            })
+                            .max()
+                            .unwrap_or(0);
+                        if d > 0 {
+                            out.push((at(idx, l0), layer_kind(d as u32, *wall_layers)));
+                        }
+                    }
+                }
+            }
+            Some((out, rotate))
+        }
+        _ => None,
+    }
+}
+
+fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
+    let axis = Unit::new_normalize(v3(&r.axis));
+    let rot = Rotation3::from_axis_angle(&axis, r.angle_deg.to_radians());
+    let pivot = v3(&r.pivot);
+    for (p, _) in points.iter_mut() {
+        *p = pivot + rot * (*p - pivot);
+    }
+}
+
+/// Build all particles of a scenario. Errors are (dotted key, message).
+pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
+    let l0 = sc.numerics.l0;
+    let mut fluid_keys: Vec<(Key, usize)> = Vec::new();
+    let mut seen: HashSet<Key> = HashSet::new();
+    let mut solid: Vec<(Vec3, Kind, usize)> = Vec::new();
+    let mut solid_at: HashMap<Key, usize> = HashMap::new();
+    for (gi, g) in sc.geometry.iter().enumerate() {
+        if let Some(keys) = fluid_points(g, l0) {
+            if keys.is_empty() {
+                return Err((
+                    format!("geometry[{gi}]"),
+                    format!("this fluid shape contains no lattice point at l0 = {l0} m"),
+                ));
+            }
+            for k in keys {
+                if seen.insert(k) {
+                    fluid_keys.push((k, gi));
+                }
+            }
+        } else if let Some((mut pts, rot)) = solid_points(g, l0) {
+            if let Some(r) = rot {
+                rotate(&mut pts, r);
+                solid.extend(pts.into_iter().map(|(p, k)| (p, k, gi)));
+            } else {
+                for (p, kind) in pts {
+                    let key = key_of(&p, l0);
+                    match solid_at.get(&key) {
+                        Some(&s) => {
+                            if kind == Kind::Wall {
+                                solid[s].1 = Kind::Wall;
+                            }
+                        }
+                        None => {
+                            solid_at.insert(key, solid.len());
+                            solid.push((p, kind, gi));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if fluid_keys.is_empty() {
+        return Err((
+            "geometry".into(),
+            "the scenario has no fluid: add a box, sphere, hemisphere or cap".into(),
+        ));
+    }
+    // Fluid closer than l0/2 to any solid particle overlaps the solid.
+    let mut near: HashMap<Key, Vec<usize>> = HashMap::new();
+    for (s, (p, _, _)) in solid.iter().enumerate() {
+        near.entry(key_of(p, l0)).or_default().push(s);
+    }
+    for (k, gi) in &fluid_keys {
+        let p = at(*k, l0);
+        for dk in -1..=1 {
+            for dj in -1..=1 {
+                for di in -1..=1 {
+                    let nk = [k[0] + di, k[1] + dj, k[2] + dk];
+                    for &s in near.get(&nk).map(|v| v.as_slice()).unwrap_or(&[]) {
+                        if (solid[s].0 - p).norm() < 0.5 * l0 {
+                            return Err((
+                                format!("geometry[{gi}]"),
+                                format!(
+                                    "fluid overlaps the solid of geometry[{}] at ({:.6}, {:.6}, {:.6}) m",
+                                    solid[s].2, p.x, p.y, p.z
+                                ),
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let fluid: Vec<Vec3> = fluid_keys.iter().map(|(k, _)| at(*k, l0)).collect();
+    let all = fluid.iter().chain(solid.iter().map(|(p, _, _)| p));
+    let (mut lo, mut hi) = (Vec3::repeat(f64::MAX), Vec3::repeat(f64::MIN));
+    for p in all {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    let m = sc.domain.margin * l0;
+    let domain_min = sc
+        .domain
+        .min
+        .map(|a| v3(&a))
+        .unwrap_or(lo - Vec3::repeat(m));
+    let domain_max = sc
+        .domain
+        .max
+        .map(|a| v3(&a))
+        .unwrap_or(hi + Vec3::repeat(m));
+    if (0..3).any(|a| lo[a] < domain_min[a] || hi[a] > domain_max[a]) {
+        return Err((
+            "domain".into(),
+            format!(
+                "the particles span {:?}..{:?} m, outside the domain",
+                lo.as_slice(),
+                hi.as_slice()
+            ),
+        ));
+    }
+    Ok(Built {
+        fluid,
+        solid: solid.into_iter().map(|(p, k, _)| (p, k)).collect(),
+        domain_min,
+        domain_max,
+    })
+}

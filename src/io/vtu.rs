@@ -1,0 +1,580 @@
+//! ParaView particle frames as VTK XML `UnstructuredGrid` files (`.vtu`).
+//!
+//! Each frame holds the particle positions as `Float64` points, one `Vertex`
+//! cell per point (so ParaView shows the particles without a glyph filter),
+//! and any number of named point-data arrays: `Float64` scalars, `Float64`
+//! 3-vectors and `Int32` scalars. The file is produced by vtkio's XML writer
+//! with base64 binary data arrays, zlib-compressed, little endian, `UInt64`
+//! headers (VTK XML file version 1.0), which ParaView and VTK read natively.
+//!
+//! Files are written to a temporary sibling and renamed into place, so a
+//! crash never leaves a truncated frame.
+
+use std::collections::BTreeMap;
+use std::collections::BTreeSet;
+use std::fs::File;
+use std::io::BufReader;
+use std::path::Path;
+
+use vtkio::model::{
+    Attribute, Attributes, ByteOrder, CellType, Cells, DataArray, DataSet, ElementType, IOBuffer,
+    Piece, UnstructuredGridPiece, Version, VertexNumbers, Vtk,
+};
+use vtkio::xml::Compressor;
+
+use super::{IoError, write_atomic, write_atomic_with};
+
+/// zlib level used by [`write_vtu`]. Level 1 wrote a 200 000-particle frame
+/// about twice as fast as the zlib default (6), for a file about 13% larger:
+/// the regular cell arrays shrink to almost nothing at any level, while
+/// floating-point particle data compress little at any level.
+pub const DEFAULT_ZLIB_LEVEL: u32 = 1;
+
+/// The values of one point-data array, borrowed from the caller.
+#[derive(Debug, Clone, Copy)]
+pub enum FieldData<'a> {
+    /// One `f64` per point (written as a `Float64` array with 1 component).
+    Scalar(&'a [f64]),
+    /// One 3-vector per point (written as a `Float64` array with 3 components).
+    Vector(&'a [[f64; 3]]),
+    /// One `i32` per point (written as an `Int32` array with 1 component).
+    Int(&'a [i32]),
+}
+
+impl FieldData<'_> {
+    /// Number of points (tuples) this array covers.
+    fn len(&self) -> usize {
+        match self {
+            FieldData::Scalar(v) => v.len(),
+            FieldData::Vector(v) => v.len(),
+            FieldData::Int(v) => v.len(),
+        }
+    }
+}
+
+/// A named point-data array to write into a frame.
+#[derive(Debug, Clone, Copy)]
+pub struct Field<'a> {
+    /// Array name as shown in ParaView; must be non-empty and unique in a frame.
+    pub name: &'a str,
+    /// The values, one entry per point.
+    pub data: FieldData<'a>,
+}
+
+/// Contents of a `.vtu` file as read back by [`read_vtu`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct VtuData {
+    /// Point coordinates.
+    pub points: Vec<[f64; 3]>,
+    /// Floating-point point arrays with one component, by name.
+    pub scalars: BTreeMap<String, Vec<f64>>,
+    /// Floating-point point arrays with three components, by name.
+    pub vectors: BTreeMap<String, Vec<[f64; 3]>>,
+    /// Integer point arrays with one component, by name (converted to `i32`).
+    pub ints: BTreeMap<String, Vec<i32>>,
+}
+
+/// Write an XML UnstructuredGrid (`.vtu`) with one Vertex cell per point and
+/// the given fields as point data, zlib-compressed at [`DEFAULT_ZLIB_LEVEL`].
+///
+/// Every field must have exactly `points.len()` entries and a non-empty name
+/// that is unique among `fields`; otherwise an error is returned and nothing is
+/// written. An empty point set produces a valid, empty grid. The file appears
+/// atomically (temporary sibling + rename).
+pub fn write_vtu(path: &Path, points: &[[f64; 3]], fields: &[Field]) -> Result<(), IoError> {
+    write_vtu_with_level(path, points, fields, DEFAULT_ZLIB_LEVEL)
+}
+
+/// As [`write_vtu`], with an explicit zlib level: 0 writes uncompressed
+/// base64 binary (fastest, largest files), 1 to 9 trade speed for size.
+/// Levels above 9 are treated as 9.
+pub fn write_vtu_with_level(
+    path: &Path,
+    points: &[[f64; 3]],
+    fields: &[Field],
+    zlib_level: u32,
+) -> Result<(), IoError> {
+    let n = points.len();
+    validate_fields(path, n, fields)?;
+    if u32::try_from(n).is_err() {
+        return Err(invalid(
+            path,
+            format!("{n} points exceed the 2^32 points a vtkio piece can hold"),
+        ));
+    }
+
+    let flat_points: Vec<f64> = points.iter().flatten().copied().collect();
+    let point_data = fields.iter().map(field_attribute).collect();
+    let piece = UnstructuredGridPiece {
+        points: IOBuffer::F64(flat_points),
+        cells: Cells {
+            cell_verts: VertexNumbers::XML {
+                connectivity: (0..n as u64).collect(),
+                offsets: (1..=n as u64).collect(),
+            },
+            types: vec![CellType::Vertex; n],
+        },
+        data: Attributes {
+            point: point_data,
+            cell: Vec::new(),
+        },
+    };
+    let vtk = Vtk {
+        version: Version::Auto,
+        title: String::new(),
+        byte_order: ByteOrder::LittleEndian,
+        data: DataSet::inline(piece),
+        file_path: None,
+    };
+    let level = zlib_level.min(9);
+    let compressor = if level == 0 {
+        Compressor::None
+    } else {
+        Compressor::ZLib
+    };
+    let xml = vtk
+        .try_into_xml_format(compressor, level)
+        .map_err(|e| vtk_error(path, vtkio::Error::XML(e)))?;
+
+    if n > 0 {
+        return write_atomic_with(path, |w| {
+            xml.write(w).map_err(|e| vtk_error(path, e.into()))
+        });
+    }
+    // vtkio omits NumberOfPoints/NumberOfCells when they are zero, but VTK
+    // (and so ParaView) refuses a Piece without them. Empty frames are tiny,
+    // so serialise to memory and add the attributes.
+    let mut bytes = Vec::new();
+    xml.write(&mut bytes)
+        .map_err(|e| vtk_error(path, e.into()))?;
+    let text =
+        String::from_utf8(bytes).map_err(|_| invalid(path, "vtkio produced non-UTF-8 XML"))?;
+    const BARE: &str = "<Piece>";
+    if !text.contains(BARE) {
+        return Err(invalid(path, "unexpected vtkio output for an empty piece"));
+    }
+    let text = text.replacen(BARE, "<Piece NumberOfPoints=\"0\" NumberOfCells=\"0\">", 1);
+    write_atomic(path, text.as_bytes())
+}
+
+/// Check lengths and names of `fields` against `n` points.
+fn validate_fields(path: &Path, n: usize, fields: &[Field]) -> Result<(), IoError> {
+    let mut seen = BTreeSet::new();
+    for field in fields {
+        if field.name.is_empty() {
+            return Err(IoError::FieldName {
+                path: path.to_path_buf(),
+                name: String::new(),
+                reason: "field names must not be empty",
+            });
+        }
+        if !seen.insert(field.name) {
+            return Err(IoError::FieldName {
+                path: path.to_path_buf(),
+                name: field.name.to_string(),
+                reason: "two fields have this name",
+            });
+        }
+        let actual = field.data.len();
+        if actual != n {
+            return Err(IoError::FieldLength {
+                path: path.to_path_buf(),
+                name: field.name.to_string(),
+                expected: n,
+                actual,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Convert one borrowed field into an owned vtkio point attribute.
+fn field_attribute(field: &Field) -> Attribute {
+    let (elem, data) = match field.data {
+        FieldData::Scalar(v) => (ElementType::Generic(1), IOBuffer::F64(v.to_vec())),
+        FieldData::Vector(v) => (
+            ElementType::Generic(3),
+            IOBuffer::F64(v.iter().flatten().copied().collect()),
+        ),
+        FieldData::Int(v) => (ElementType::Generic(1), IOBuffer::I32(v.to_vec())),
+    };
+    Attribute::DataArray(DataArray {
+        name: field.name.to_string(),
+        elem,
+        data,
+    })
+}
+
+/// Wrap a vtkio error with the path it concerns.
+fn vtk_error(path: &Path, source: vtkio::Error) -> IoError {
+    IoError::Vtk {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// An [`IoError::InvalidData`] for `path`.
+fn invalid(path: &Path, reason: impl Into<String>) -> IoError {
+    IoError::InvalidData {
+        path: path.to_path_buf(),
+        reason: reason.into(),
+    }
+}
+
+/// Read a `.vtu` file back (for tests and tools): its points and its named
+/// one-component float arrays (`scalars`), three-component float arrays
+/// (`vectors`) and one-component integer arrays (`ints`).
+///
+/// The file must hold an UnstructuredGrid with exactly one inline piece, as
+/// [`write_vtu`] produces. Arrays of other shapes are skipped; arrays whose
+/// length does not match the number of points are an error.
+pub fn read_vtu(path: &Path) -> Result<VtuData, IoError> {
+    let file = File::open(path).map_err(|e| IoError::io("open", path, e))?;
+    let vtk = Vtk::parse_xml(BufReader::new(file)).map_err(|e| vtk_error(path, e))?;
+    let pieces = match vtk.data {
+        DataSet::UnstructuredGrid { pieces, .. } => pieces,
+        _ => return Err(invalid(path, "not an UnstructuredGrid file")),
+    };
+    let [piece] = <[Piece<UnstructuredGridPiece>; 1]>::try_from(pieces)
+        .map_err(|p| invalid(path, format!("expected 1 piece, found {}", p.len())))?;
+    let piece = match piece {
+        Piece::Inline(piece) => *piece,
+        _ => return Err(invalid(path, "piece is not stored inline")),
+    };
+
+    let flat = piece
+        .points
+        .cast_into::<f64>()
+        .ok_or_else(|| invalid(path, "points cannot be read as floating point"))?;
+    if flat.len() % 3 != 0 {
+        return Err(invalid(path, "point coordinates are not a multiple of 3"));
+    }
+    let points = triples(&flat);
+    let n = points.len();
+
+    let mut out = VtuData {
+        points,
+        ..VtuData::default()
+    };
+    for attribute in piece.data.point {
+        let Attribute::DataArray(array) = attribute else {
+            continue;
+        };
+        let comps = array.elem.num_comp() as usize;
+        let is_float = matches!(array.data, IOBuffer::F32(_) | IOBuffer::F64(_));
+        if comps == 0 || array.data.len() != n * comps {
+            return Err(invalid(
+                path,
+                format!(
+                    "array '{}' has {} values, expected {} ({} points x {} components)",
+                    array.name,
+                    array.data.len(),
+                    n * comps,
+                    n,
+                    comps
+                ),
+            ));
+        }
+        match (is_float, comps) {
+            (true, 1) => {
+                let v = as_f64(path, &array)?;
+                out.scalars.insert(array.name, v);
+            }
+            (true, 3) => {
+                let v = as_f64(path, &array)?;
+                out.vectors.insert(array.name, triples(&v));
+            }
+            (false, 1) => {
+                let v = array.data.cast_into::<i32>().ok_or_else(|| {
+                    invalid(
+                        path,
+                        format!("integer array '{}' does not fit in i32", array.name),
+                    )
+                })?;
+                out.ints.insert(array.name, v);
+            }
+            _ => {}
+        }
+    }
+    Ok(out)
+}
+
+/// The values of a floating-point array as `f64`.
+fn as_f64(path: &Path, array: &DataArray) -> Result<Vec<f64>, IoError> {
+    array.data.cast_into::<f64>().ok_or_else(|| {
+        invalid(
+            path,
+            format!("array '{}' cannot be read as floating point", array.name),
+        )
+    })
+}
+
+/// Group a flat coordinate list into 3-vectors (length must be a multiple of 3).
+fn triples(flat: &[f64]) -> Vec<[f64; 3]> {
+    flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::test_support::unique_temp_dir;
+
+    /// Positions, pressure, velocity and kind of a synthetic particle set.
+    type Sample = (Vec<[f64; 3]>, Vec<f64>, Vec<[f64; 3]>, Vec<i32>);
+
+    /// Deterministic, non-trivial values (no RNG crate needed).
+    fn sample(n: usize) -> Sample {
+        let points = (0..n)
+            .map(|i| {
+                let t = i as f64;
+                [
+                    t.sin() * 1e-3,
+                    (t * 0.37).cos() * 2.5e-3,
+                    t * 1.234_567_890_123e-5,
+                ]
+            })
+            .collect();
+        let pressure = (0..n)
+            .map(|i| 101_325.0 + (i as f64 * 0.731).sin() * 1e3 + 1.0 / (i as f64 + 3.0))
+            .collect();
+        let velocity = (0..n)
+            .map(|i| {
+                let t = i as f64;
+                [
+                    (t * 0.1).sin() * 0.01,
+                    -(t * 0.2).cos() * 1e-7,
+                    t.sqrt() * 1e-300,
+                ]
+            })
+            .collect();
+        let kind = (0..n).map(|i| (i % 3) as i32 - 1).collect();
+        (points, pressure, velocity, kind)
+    }
+
+    fn bits(v: &[f64]) -> Vec<u64> {
+        v.iter().map(|x| x.to_bits()).collect()
+    }
+
+    fn bits3(v: &[[f64; 3]]) -> Vec<u64> {
+        v.iter().flatten().map(|x| x.to_bits()).collect()
+    }
+
+    fn roundtrip(n: usize) {
+        let dir = unique_temp_dir("vtu");
+        let path = dir.join("frame_000001.vtu");
+        let (points, pressure, velocity, kind) = sample(n);
+        let fields = [
+            Field {
+                name: "pressure",
+                data: FieldData::Scalar(&pressure),
+            },
+            Field {
+                name: "velocity",
+                data: FieldData::Vector(&velocity),
+            },
+            Field {
+                name: "kind",
+                data: FieldData::Int(&kind),
+            },
+        ];
+        write_vtu(&path, &points, &fields).unwrap();
+
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.contains("type=\"UnstructuredGrid\""));
+        assert!(text.contains("vtkZLibDataCompressor"));
+        assert!(text.contains("type=\"Float64\""));
+        assert!(text.contains("type=\"Int32\""));
+
+        let back = read_vtu(&path).unwrap();
+        assert_eq!(back.points.len(), n);
+        assert_eq!(bits3(&back.points), bits3(&points));
+        assert_eq!(bits(&back.scalars["pressure"]), bits(&pressure));
+        assert_eq!(bits3(&back.vectors["velocity"]), bits3(&velocity));
+        assert_eq!(back.ints["kind"], kind);
+        assert_eq!(back.scalars.len(), 1);
+        assert_eq!(back.vectors.len(), 1);
+        assert_eq!(back.ints.len(), 1);
+
+        // Only the final file remains: no temporary siblings.
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn roundtrip_1000_points_bit_identical() {
+        roundtrip(1000);
+    }
+
+    #[test]
+    fn roundtrip_block_aligned_sizes() {
+        // 4096 points: every array is an exact multiple of the 32 KiB
+        // compression block, an edge case of the block header.
+        roundtrip(4096);
+        // More than one compression block with a partial last block.
+        roundtrip(5000);
+    }
+
+    #[test]
+    fn uncompressed_level_zero_roundtrip() {
+        let dir = unique_temp_dir("vtu-plain");
+        let path = dir.join("plain.vtu");
+        let (points, pressure, velocity, kind) = sample(300);
+        let fields = [
+            Field {
+                name: "pressure",
+                data: FieldData::Scalar(&pressure),
+            },
+            Field {
+                name: "velocity",
+                data: FieldData::Vector(&velocity),
+            },
+            Field {
+                name: "kind",
+                data: FieldData::Int(&kind),
+            },
+        ];
+        write_vtu_with_level(&path, &points, &fields, 0).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(!text.contains("compressor="));
+        let back = read_vtu(&path).unwrap();
+        assert_eq!(bits3(&back.points), bits3(&points));
+        assert_eq!(bits(&back.scalars["pressure"]), bits(&pressure));
+        assert_eq!(bits3(&back.vectors["velocity"]), bits3(&velocity));
+        assert_eq!(back.ints["kind"], kind);
+
+        write_vtu_with_level(&path, &[], &[], 0).unwrap();
+        assert_eq!(read_vtu(&path).unwrap(), VtuData::default());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn special_float_values_survive() {
+        let dir = unique_temp_dir("vtu-special");
+        let path = dir.join("special.vtu");
+        let points = vec![[0.0, -0.0, f64::MIN_POSITIVE]; 4];
+        let s = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 5e-324];
+        write_vtu(
+            &path,
+            &points,
+            &[Field {
+                name: "s",
+                data: FieldData::Scalar(&s),
+            }],
+        )
+        .unwrap();
+        let back = read_vtu(&path).unwrap();
+        assert_eq!(bits(&back.scalars["s"]), bits(&s));
+        assert_eq!(bits3(&back.points), bits3(&points));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn empty_point_set() {
+        let dir = unique_temp_dir("vtu-empty");
+        let path = dir.join("empty.vtu");
+        let fields = [
+            Field {
+                name: "pressure",
+                data: FieldData::Scalar(&[]),
+            },
+            Field {
+                name: "velocity",
+                data: FieldData::Vector(&[]),
+            },
+            Field {
+                name: "kind",
+                data: FieldData::Int(&[]),
+            },
+        ];
+        write_vtu(&path, &[], &fields).unwrap();
+        // VTK rejects a Piece without these attributes, even when empty.
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            text.contains("<Piece NumberOfPoints=\"0\" NumberOfCells=\"0\">"),
+            "{text}"
+        );
+        let back = read_vtu(&path).unwrap();
+        assert!(back.points.is_empty());
+        assert!(back.scalars["pressure"].is_empty());
+        assert!(back.vectors["velocity"].is_empty());
+        assert!(back.ints["kind"].is_empty());
+
+        write_vtu(&path, &[], &[]).unwrap();
+        assert_eq!(read_vtu(&path).unwrap(), VtuData::default());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn wrong_field_length_is_an_error_and_writes_nothing() {
+        let dir = unique_temp_dir("vtu-len");
+        let path = dir.join("bad.vtu");
+        let points = [[0.0; 3]; 3];
+        let err = write_vtu(
+            &path,
+            &points,
+            &[Field {
+                name: "pressure",
+                data: FieldData::Scalar(&[1.0, 2.0]),
+            }],
+        )
+        .unwrap_err();
+        assert!(matches!(
+            err,
+            IoError::FieldLength {
+                expected: 3,
+                actual: 2,
+                ..
+            }
+        ));
+        let msg = err.to_string();
+        assert!(msg.contains("pressure") && msg.contains("bad.vtu"), "{msg}");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn duplicate_or_empty_field_names_are_errors() {
+        let dir = unique_temp_dir("vtu-names");
+        let path = dir.join("names.vtu");
+        let v = [1.0];
+        let dup = [
+            Field {
+                name: "p",
+                data: FieldData::Scalar(&v),
+            },
+            Field {
+                name: "p",
+                data: FieldData::Int(&[1]),
+            },
+        ];
+        let err = write_vtu(&path, &[[0.0; 3]], &dup).unwrap_err();
+        assert!(matches!(err, IoError::FieldName { .. }));
+        let empty = [Field {
+            name: "",
+            data: FieldData::Scalar(&v),
+        }];
+        assert!(write_vtu(&path, &[[0.0; 3]], &empty).is_err());
+        assert!(!path.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn overwrite_replaces_previous_frame() {
+        let dir = unique_temp_dir("vtu-over");
+        let path = dir.join("f.vtu");
+        write_vtu(&path, &[[1.0, 2.0, 3.0]], &[]).unwrap();
+        write_vtu(&path, &[[4.0, 5.0, 6.0], [7.0, 8.0, 9.0]], &[]).unwrap();
+        let back = read_vtu(&path).unwrap();
+        assert_eq!(back.points, vec![[4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn missing_file_error_names_path() {
+        let dir = unique_temp_dir("vtu-missing");
+        let path = dir.join("nope.vtu");
+        let msg = read_vtu(&path).unwrap_err().to_string();
+        assert!(msg.contains("nope.vtu"), "{msg}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,22 @@
+//! nureru (濡れる, "to get wet"): MPS simulation of liquid droplets on solid surfaces.
+//!
+//! Layers follow DESIGN.md: scenario → geometry → particles → neighbors → kernel →
+//! operators → pressure → models → step → measure → io → run (CLI in `main.rs`).
+//! Equation numbers refer to METHOD.md.
+#![warn(missing_docs)]
+
+pub mod free_surface;
+pub mod geometry;
+pub mod io;
+pub mod kernel;
+pub mod measure;
+pub mod models;
+pub mod neighbors;
+pub mod operators;
+pub mod particles;
+pub mod pressure;
+pub mod reduce;
+pub mod run;
+pub mod scenario;
+pub mod stability;
+pub mod step;

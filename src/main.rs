@@ -1,0 +1,154 @@
+//! `nureru` command line (clap): run, scenarios, scenario show.
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+use nureru::run::{self, RunOptions};
+use nureru::scenario::builtin;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "nureru",
+    version,
+    about = "MPS simulation of liquid droplets on solid surfaces"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a built-in scenario (by name) or a scenario file; default: the built-in default.
+    Run {
+        /// Built-in scenario name or path to a TOML file.
+        scenario: Option<String>,
+        /// Output directory (default: runs/<scenario>, never overwriting an earlier run).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Number of steps (overrides the scenario).
+        #[arg(long, conflicts_with = "end_time")]
+        steps: Option<u64>,
+        /// End time in seconds (overrides the scenario).
+        #[arg(long)]
+        end_time: Option<f64>,
+        /// Override a scenario value, e.g. --set numerics.dt=1e-4 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Replace nureru's files in an existing --out directory.
+        #[arg(long)]
+        force: bool,
+        /// Run even when dt exceeds a stability limit.
+        #[arg(long)]
+        allow_unstable_dt: bool,
+        /// No progress output.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// List the built-in scenarios.
+    Scenarios,
+    /// Built-in scenario commands.
+    Scenario {
+        #[command(subcommand)]
+        action: ScenarioAction,
+    },
+}
+
+#[derive(Subcommand)]
+enum ScenarioAction {
+    /// Print a built-in scenario's TOML (copy it to make your own).
+    Show {
+        /// Scenario name.
+        name: String,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match dispatch(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn dispatch(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Scenarios => {
+            for (name, text) in builtin::SCENARIOS {
+                let sc = builtin::load(name, &[])?;
+                let mark = if *name == builtin::DEFAULT {
+                    " (default)"
+                } else {
+                    ""
+                };
+                let _ = text;
+                println!("{name:<16}{mark:<10} {}", sc.description);
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Scenario {
+            action: ScenarioAction::Show { name },
+        } => {
+            let text = builtin::text(&name).ok_or_else(|| {
+                anyhow::anyhow!("no built-in scenario `{name}` (see `nureru scenarios`)")
+            })?;
+            print!("{text}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Run {
+            scenario,
+            out,
+            steps,
+            end_time,
+            set,
+            force,
+            allow_unstable_dt,
+            quiet,
+        } => {
+            let name = scenario.unwrap_or_else(|| builtin::DEFAULT.to_string());
+            let sc = builtin::load(&name, &set)?;
+            ctrlc::set_handler(|| {
+                run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)
+            })
+            .ok();
+            let opts = RunOptions {
+                out,
+                runs_dir: PathBuf::from("runs"),
+                force,
+                steps,
+                end_time,
+                allow_unstable_dt,
+                quiet,
+            };
+            let outcome = run::run(sc, &opts)?;
+            let s = &outcome.summary;
+            eprintln!(
+                "{}: {} — {} fluid / {} wall / {} dummy particles, {} steps, {:.4e} s simulated in {:.1} s ({:.2} ms/step median, {:.1} PPE iterations mean, peak {:.0} MB)",
+                s.scenario,
+                s.status,
+                s.particles.fluid,
+                s.particles.wall,
+                s.particles.dummy,
+                s.steps,
+                s.sim_time_s,
+                s.wall_time_s,
+                s.ms_per_step.median,
+                s.ppe_iterations.mean,
+                s.peak_memory_mb.unwrap_or(0.0)
+            );
+            if let Some(m) = &s.message {
+                eprintln!("{m}");
+            }
+            println!("output: {}", outcome.dir.display());
+            Ok(if outcome.ok() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
+        }
+    }
+}

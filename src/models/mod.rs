@@ -1,0 +1,34 @@
+//! Physics models plugged into the time step through small traits (DESIGN.md).
+//!
+//! The surface-tension / wetting models (Kondo 2007 potential, Ishii–Sugii 2012, the
+//! proposed `natsume` wetting) implement [`SurfaceForce`] and are added to the step's
+//! surface-tension stage (METHOD §9.1 step 2). This version ships none: the stage is empty.
+
+use crate::kernel::Radii;
+use crate::neighbors::NeighborLists;
+use crate::operators::Cloud;
+use crate::particles::Vec3;
+
+/// What a surface-force model sees at the start of a step (positions r^k).
+pub struct SurfaceContext<'a> {
+    /// All particles.
+    pub cloud: Cloud<'a>,
+    /// Velocities.
+    pub vel: &'a [Vec3],
+    /// Neighbour lists; fluid particle i is query slot i.
+    pub nl: &'a NeighborLists,
+    /// Radii and lattice constants.
+    pub radii: &'a Radii,
+    /// Number of fluid particles.
+    pub n_fluid: usize,
+    /// Liquid density [kg/m³].
+    pub rho: f64,
+}
+
+/// A force per unit volume on liquid particles, evaluated explicitly at r^k (METHOD §9.1).
+pub trait SurfaceForce: Send + Sync {
+    /// Model name as selected in a scenario.
+    fn name(&self) -> &'static str;
+    /// Add the acceleration F^surf_i / ρ of every fluid particle i to `acc[i]`.
+    fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]);
+}

@@ -1,0 +1,286 @@
+//! Uniform cell grid and fixed-radius neighbour lists (O(N), rebuilt every step).
+//!
+//! Cells have edge `r_max / CELLS_PER_RADIUS`; a query scans the `(2·2+1)^3` surrounding cells,
+//! one contiguous run of cells per (y, z) row. Static solid particles are binned once; fluid
+//! particles are binned every step, so wall particles far from any fluid cost nothing.
+//!
+//! Lists are CSR with a "near" part (r < `r_near`, the 2.1 l0 operators) first and the "far"
+//! part (r_near ≤ r < r_max) after it, so 2.1 l0 loops never touch 3.1 l0 neighbours.
+
+use crate::particles::Vec3;
+use rayon::prelude::*;
+
+/// Cells per largest influence radius along each axis.
+const CELLS_PER_RADIUS: i64 = 2;
+/// Query particles per parallel chunk (fixed, so lists are identical for any thread count).
+const CHUNK: usize = 256;
+
+/// Geometry of the uniform grid covering the domain.
+#[derive(Debug, Clone)]
+pub struct CellGrid {
+    origin: Vec3,
+    cell: f64,
+    dims: [i64; 3],
+}
+
+impl CellGrid {
+    /// Grid over the box `[min, max]` for neighbour radius `r_max`.
+    pub fn new(min: Vec3, max: Vec3, r_max: f64) -> Self {
+        let cell = r_max / CELLS_PER_RADIUS as f64;
+        let ext = max - min;
+        let dims = [0, 1, 2].map(|a| ((ext[a] / cell).floor() as i64 + 1).max(1));
+        Self {
+            origin: min,
+            cell,
+            dims,
+        }
+    }
+
+    /// Number of cells.
+    pub fn n_cells(&self) -> usize {
+        (self.dims[0] * self.dims[1] * self.dims[2]) as usize
+    }
+
+    /// Integer cell coordinates of a position (may lie outside the grid).
+    #[inline]
+    fn coords(&self, p: &Vec3) -> [i64; 3] {
+        [0, 1, 2].map(|a| ((p[a] - self.origin[a]) / self.cell).floor() as i64)
+    }
+
+    /// Linear cell index, `None` outside the grid (or for non-finite positions).
+    #[inline]
+    pub fn cell_of(&self, p: &Vec3) -> Option<usize> {
+        if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+            return None;
+        }
+        let c = self.coords(p);
+        if (0..3).all(|a| c[a] >= 0 && c[a] < self.dims[a]) {
+            Some((c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])) as usize)
+        } else {
+            None
+        }
+    }
+}
+
+/// Particles binned by cell (counting sort): `items[start[c]..start[c+1]]` are in cell `c`.
+#[derive(Debug, Clone, Default)]
+pub struct Bins {
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Bins {
+    /// Bin particles `indices` (all inside the grid). Order inside a cell follows `indices`.
+    pub fn build(
+        grid: &CellGrid,
+        pos: &[Vec3],
+        indices: impl Iterator<Item = usize> + Clone,
+    ) -> Self {
+        let nc = grid.n_cells();
+        let mut count = vec![0u32; nc + 1];
+        for i in indices.clone() {
+            let c = grid.cell_of(&pos[i]).expect("binned particle inside grid");
+            count[c + 1] += 1;
+        }
+        for c in 0..nc {
+            count[c + 1] += count[c];
+        }
+        let mut fill = count.clone();
+        let mut items = vec![0u32; count[nc] as usize];
+        for i in indices {
+            let c = grid.cell_of(&pos[i]).expect("binned particle inside grid");
+            items[fill[c] as usize] = i as u32;
+            fill[c] += 1;
+        }
+        Self {
+            start: count,
+            items,
+        }
+    }
+
+    /// Particle indices in cell-sorted order.
+    pub fn sorted(&self) -> &[u32] {
+        &self.items
+    }
+}
+
+/// CSR neighbour lists of a set of query particles.
+#[derive(Debug, Clone, Default)]
+pub struct NeighborLists {
+    /// Query particle indices, in list order.
+    pub query: Vec<u32>,
+    start: Vec<u32>,
+    near_end: Vec<u32>,
+    j: Vec<u32>,
+}
+
+impl NeighborLists {
+    /// Neighbours of query slot `q` with r < r_near.
+    #[inline]
+    pub fn near(&self, q: usize) -> &[u32] {
+        &self.j[self.start[q] as usize..self.near_end[q] as usize]
+    }
+    /// All neighbours of query slot `q` (r < r_max).
+    #[inline]
+    pub fn all(&self, q: usize) -> &[u32] {
+        &self.j[self.start[q] as usize..self.start[q + 1] as usize]
+    }
+    /// Number of query particles.
+    pub fn len(&self) -> usize {
+        self.query.len()
+    }
+    /// True without query particles.
+    pub fn is_empty(&self) -> bool {
+        self.query.is_empty()
+    }
+    /// Total number of stored pairs.
+    pub fn pairs(&self) -> usize {
+        self.j.len()
+    }
+
+    /// Append the lists of another query set after these.
+    pub fn append(&mut self, other: NeighborLists) {
+        let base = self.j.len() as u32;
+        if self.start.is_empty() {
+            self.start.push(0);
+        }
+        self.query.extend_from_slice(&other.query);
+        self.near_end
+            .extend(other.near_end.iter().map(|e| e + base));
+        self.start
+            .extend(other.start.iter().skip(1).map(|e| e + base));
+        self.j.extend_from_slice(&other.j);
+    }
+
+    /// Find, for every particle in `query`, its neighbours among the particles of all `bins`
+    /// (self excluded), at squared distance < `r_max2`; the near part has r² < `r_near2`.
+    pub fn build(
+        grid: &CellGrid,
+        pos: &[Vec3],
+        bins: &[&Bins],
+        query: Vec<u32>,
+        r_near2: f64,
+        r_max2: f64,
+    ) -> Self {
+        let reach = CELLS_PER_RADIUS;
+        let chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> = query
+            .par_chunks(CHUNK)
+            .map(|qs| {
+                let mut lens = Vec::with_capacity(qs.len());
+                let mut nears = Vec::with_capacity(qs.len());
+                let mut out = Vec::with_capacity(qs.len() * 64);
+                let mut far = Vec::with_capacity(128);
+                for &qi in qs {
+                    let p = pos[qi as usize];
+                    let c = grid.coords(&p);
+                    let begin = out.len();
+                    far.clear();
+                    for dz in -reach..=reach {
+                        let z = c[2] + dz;
+                        if z < 0 || z >= grid.dims[2] {
+                            continue;
+                        }
+                        for dy in -reach..=reach {
+                            let y = c[1] + dy;
+                            if y < 0 || y >= grid.dims[1] {
+                                continue;
+                            }
+                            let x0 = (c[0] - reach).max(0);
+                            let x1 = (c[0] + reach).min(grid.dims[0] - 1);
+                            if x0 > x1 {
+                                continue;
+                            }
+                            let row = grid.dims[0] * (y + grid.dims[1] * z);
+                            let (c0, c1) = ((row + x0) as usize, (row + x1) as usize);
+                            for b in bins {
+                                let range = b.start[c0] as usize..b.start[c1 + 1] as usize;
+                                for &j in &b.items[range] {
+                                    if j == qi {
+                                        continue;
+                                    }
+                                    let d2 = (pos[j as usize] - p).norm_squared();
+                                    if d2 < r_near2 {
+                                        out.push(j);
+                                    } else if d2 < r_max2 {
+                                        far.push(j);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    nears.push((out.len() - begin) as u32);
+                    out.extend_from_slice(&far);
+                    lens.push((out.len() - begin) as u32);
+                }
+                (lens, nears, out)
+            })
+            .collect();
+        let mut start = Vec::with_capacity(query.len() + 1);
+        let mut near_end = Vec::with_capacity(query.len());
+        let total: usize = chunks.iter().map(|c| c.2.len()).sum();
+        let mut j = Vec::with_capacity(total);
+        start.push(0u32);
+        for (lens, nears, out) in chunks {
+            for (l, n) in lens.iter().zip(&nears) {
+                let s = *start.last().expect("start non-empty");
+                near_end.push(s + n);
+                start.push(s + l);
+            }
+            j.extend_from_slice(&out);
+        }
+        Self {
+            query,
+            start,
+            near_end,
+            j,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cell_lists_match_brute_force() {
+        // Perturbed lattice, deterministic pseudo-random offsets.
+        let mut pos = Vec::new();
+        let mut s = 12345u64;
+        let mut rnd = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        for i in 0..9 {
+            for j in 0..8 {
+                for k in 0..7 {
+                    pos.push(Vec3::new(
+                        i as f64 + 0.3 * rnd(),
+                        j as f64 + 0.3 * rnd(),
+                        k as f64 + 0.3 * rnd(),
+                    ));
+                }
+            }
+        }
+        let grid = CellGrid::new(Vec3::new(-1.0, -1.0, -1.0), Vec3::new(10.0, 9.0, 8.0), 3.1);
+        let half = pos.len() / 2;
+        let a = Bins::build(&grid, &pos, 0..half);
+        let b = Bins::build(&grid, &pos, half..pos.len());
+        let q: Vec<u32> = (0..pos.len() as u32).step_by(3).collect();
+        let nl = NeighborLists::build(&grid, &pos, &[&a, &b], q.clone(), 2.1 * 2.1, 3.1 * 3.1);
+        for (slot, &qi) in q.iter().enumerate() {
+            let mut near: Vec<u32> = nl.near(slot).to_vec();
+            let mut all: Vec<u32> = nl.all(slot).to_vec();
+            near.sort();
+            all.sort();
+            let bf = |r: f64| -> Vec<u32> {
+                (0..pos.len() as u32)
+                    .filter(|&j| j != qi && (pos[j as usize] - pos[qi as usize]).norm() < r)
+                    .collect()
+            };
+            assert_eq!(near, bf(2.1));
+            assert_eq!(all, bf(3.1));
+        }
+    }
+}

@@ -1,0 +1,77 @@
+//! Iribe–Nakaza (2010) first-order-consistent pressure gradient, eqs. (L5)–(L6), with the
+//! Monaghan repulsion of (I2) inside the pair difference.
+
+use super::monaghan2000::Repulsion;
+use super::{Among, Cloud, min_eigenvalue, moment_matrix};
+use crate::kernel::{LatticeConstants, weight};
+use crate::particles::Vec3;
+use nalgebra::Matrix3;
+
+/// Below this smallest eigenvalue M_i is ill-conditioned and the plain gradient (L2) is used
+/// (METHOD §4.3 safeguard).
+pub const MIN_EIGENVALUE: f64 = 0.2;
+
+/// `M_i^{-1}`, or the identity where M_i is ill-conditioned (isolated or sparse particle).
+/// M_i is summed over the same neighbours as the gradient (liquid and wall) so that (L6) is
+/// exact for linear fields; METHOD suggests sharing eq. (24)'s all-particle matrix, which
+/// would break that exactness next to dummy particles.
+pub fn corrective_inverse(
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    lc: &LatticeConstants,
+) -> Matrix3<f64> {
+    let m = moment_matrix(i, nbrs, c, Among::PressureCarrying, lc);
+    // det ≥ 0.2 with eigenvalues ≲ 1.5 keeps λ_min well above the threshold; the eigen
+    // solve is only needed for the few sparse neighbourhoods.
+    if m.determinant() < 0.2 && min_eigenvalue(&m) < MIN_EIGENVALUE {
+        return Matrix3::identity();
+    }
+    m.try_inverse().unwrap_or_else(Matrix3::identity)
+}
+
+/// Corrected gradient of a scalar, eq. (L6) (no repulsion): exact for linear fields.
+pub fn gradient(i: usize, nbrs: &[u32], c: &Cloud, f: &[f64], lc: &LatticeConstants) -> Vec3 {
+    let minv = corrective_inverse(i, nbrs, c, lc);
+    minv * raw_sum(i, nbrs, c, lc, |j, _| f[j] - f[i])
+}
+
+/// Pressure gradient with repulsion, eq. (I2):
+/// `M_i^{-1} (d/n0) Σ [(P_j − P_i) + R_ij f_ij^n] r_ij / r_ij² w(r_ij)`.
+pub fn pressure_gradient(
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    p: &[f64],
+    lc: &LatticeConstants,
+    rep: &Repulsion,
+) -> Vec3 {
+    let minv = corrective_inverse(i, nbrs, c, lc);
+    minv * raw_sum(i, nbrs, c, lc, |j, r| p[j] - p[i] + rep.term(p[i], p[j], r))
+}
+
+/// `(d/n0) Σ_j g(j, r) r_ij / r_ij² w(r_ij)` over liquid and wall neighbours.
+fn raw_sum(
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    lc: &LatticeConstants,
+    g: impl Fn(usize, f64) -> f64,
+) -> Vec3 {
+    let (pos, kind, re) = (c.pos, c.kind, lc.re);
+    let mut s = Vec3::zeros();
+    for &j in nbrs {
+        let j = j as usize;
+        if !Among::PressureCarrying.admits(kind[j]) {
+            continue;
+        }
+        let r = pos[j] - pos[i];
+        let r2 = r.norm_squared();
+        let d = r2.sqrt();
+        let w = weight(d, re);
+        if w > 0.0 {
+            s += r * (g(j, d) * w / r2);
+        }
+    }
+    s * (3.0 / lc.n0)
+}

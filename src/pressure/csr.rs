@@ -1,0 +1,63 @@
+//! Compressed sparse row matrix with a parallel, deterministic product.
+
+use rayon::prelude::*;
+
+/// Square sparse matrix in CSR form.
+#[derive(Debug, Clone, Default)]
+pub struct Csr {
+    /// Row start offsets, length n + 1.
+    pub row_ptr: Vec<u32>,
+    /// Column of each stored entry.
+    pub col: Vec<u32>,
+    /// Value of each stored entry.
+    pub val: Vec<f64>,
+}
+
+impl Csr {
+    /// Number of rows.
+    pub fn n(&self) -> usize {
+        self.row_ptr.len().saturating_sub(1)
+    }
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.val.len()
+    }
+    /// Build from per-row (column, value) lists.
+    pub fn from_rows(rows: &[Vec<(u32, f64)>]) -> Self {
+        let mut m = Csr {
+            row_ptr: vec![0],
+            ..Default::default()
+        };
+        for r in rows {
+            for &(c, v) in r {
+                m.col.push(c);
+                m.val.push(v);
+            }
+            m.row_ptr.push(m.col.len() as u32);
+        }
+        m
+    }
+    /// Diagonal entries (0 where absent).
+    pub fn diagonal(&self) -> Vec<f64> {
+        (0..self.n())
+            .into_par_iter()
+            .map(|r| {
+                let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+                (a..b)
+                    .find(|&k| self.col[k] as usize == r)
+                    .map_or(0.0, |k| self.val[k])
+            })
+            .collect()
+    }
+    /// y = A x (rows in parallel; each row summed in stored order, so deterministic).
+    pub fn mul(&self, x: &[f64], y: &mut [f64]) {
+        y.par_iter_mut().enumerate().for_each(|(r, yr)| {
+            let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+            let mut s = 0.0;
+            for k in a..b {
+                s += self.val[k] * x[self.col[k] as usize];
+            }
+            *yr = s;
+        });
+    }
+}

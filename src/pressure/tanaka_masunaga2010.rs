@@ -1,0 +1,113 @@
+//! Tanaka–Masunaga (2010) PPE with quasi-compressibility, METHOD eq. (L7):
+//!
+//! `<lap P>_i − (ρα/dt²) P_i = (ρ/dt) <div u*>_i + γ_TM (ρ/dt²) (n0 − n_i^k)/n0`
+//!
+//! Dirichlet particles (P = 0) are eliminated: no row, no column, but their weight stays on
+//! the diagonal of their neighbours' rows, so the matrix is symmetric positive definite
+//! (METHOD §4.4). Rows are divided by the Laplacian coefficient 2d/(λn0) for scaling.
+
+use super::csr::Csr;
+use crate::kernel::{LatticeConstants, weight};
+use crate::operators::Cloud;
+use rayon::prelude::*;
+
+/// Marks a particle without a PPE row.
+pub const NO_ROW: u32 = u32::MAX;
+/// Rows per parallel assembly chunk (fixed for determinism).
+const CHUNK: usize = 256;
+
+/// Physical constants of the source term.
+#[derive(Debug, Clone, Copy)]
+pub struct Source {
+    /// Density ρ [kg/m³].
+    pub rho: f64,
+    /// Time step [s].
+    pub dt: f64,
+    /// Compressibility α [1/Pa].
+    pub alpha: f64,
+    /// Relaxation γ_TM.
+    pub gamma: f64,
+    /// Reference number density n0 of the number-density radius.
+    pub n0: f64,
+}
+
+/// One unknown of the system.
+#[derive(Debug, Clone, Copy)]
+pub struct Row {
+    /// Particle index.
+    pub particle: u32,
+    /// `<div u*>` at the particle [1/s].
+    pub div_u: f64,
+    /// Number density at the start of the step, n^k.
+    pub n_k: f64,
+}
+
+/// Assemble `A P = b` for `rows`; `nbrs(r)` are row r's neighbours within the Laplacian
+/// radius, `row_of[j]` maps a particle to its row (or [`NO_ROW`]).
+pub fn assemble<'a>(
+    rows: &[Row],
+    nbrs: impl Fn(usize) -> &'a [u32] + Sync,
+    row_of: &[u32],
+    c: &Cloud,
+    lap: &LatticeConstants,
+    src: &Source,
+) -> (Csr, Vec<f64>) {
+    let coef = 6.0 / (lap.lambda * lap.n0);
+    let diag_extra = src.rho * src.alpha / (coef * src.dt * src.dt);
+    type Part = (Vec<u32>, Vec<u32>, Vec<f64>, Vec<f64>);
+    let parts: Vec<Part> = rows
+        .par_chunks(CHUNK)
+        .enumerate()
+        .map(|(ci, chunk)| {
+            let mut lens = Vec::with_capacity(chunk.len());
+            let mut cols = Vec::with_capacity(chunk.len() * 64);
+            let mut vals = Vec::with_capacity(chunk.len() * 64);
+            let mut rhs = Vec::with_capacity(chunk.len());
+            for (k, row) in chunk.iter().enumerate() {
+                let r = ci * CHUNK + k;
+                let i = row.particle as usize;
+                let start = cols.len();
+                cols.push(r as u32);
+                vals.push(0.0);
+                let mut diag = diag_extra;
+                for &j in nbrs(r) {
+                    let j = j as usize;
+                    if !c.kind[j].carries_pressure() {
+                        continue;
+                    }
+                    let w = weight((c.pos[j] - c.pos[i]).norm(), lap.re);
+                    if w == 0.0 {
+                        continue;
+                    }
+                    diag += w;
+                    if row_of[j] != NO_ROW {
+                        cols.push(row_of[j]);
+                        vals.push(-w);
+                    }
+                }
+                vals[start] = diag;
+                lens.push((cols.len() - start) as u32);
+                let s = src.rho / src.dt * row.div_u
+                    + src.gamma * src.rho / (src.dt * src.dt) * (src.n0 - row.n_k) / src.n0;
+                rhs.push(-s / coef);
+            }
+            (lens, cols, vals, rhs)
+        })
+        .collect();
+    let mut a = Csr {
+        row_ptr: Vec::with_capacity(rows.len() + 1),
+        ..Default::default()
+    };
+    a.row_ptr.push(0);
+    let mut b = Vec::with_capacity(rows.len());
+    for (lens, cols, vals, rhs) in parts {
+        for l in lens {
+            let last = *a.row_ptr.last().unwrap_or(&0);
+            a.row_ptr.push(last + l);
+        }
+        a.col.extend_from_slice(&cols);
+        a.val.extend_from_slice(&vals);
+        b.extend_from_slice(&rhs);
+    }
+    (a, b)
+}

@@ -1,0 +1,349 @@
+//! Running a scenario to the end with its outputs: frames (VTU + PVD), series.csv and
+//! summary.json, progress, Ctrl-C and divergence handling.
+
+pub mod progress;
+pub mod summary;
+
+use crate::io::{self, pvd::PvdWriter, vtu};
+use crate::measure;
+use crate::particles::{Kind, Vec3};
+use crate::scenario::{Scenario, ScenarioError};
+use crate::stability;
+use crate::step::{SimError, Simulation};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+use summary::{Counts, Series, Stat, Summary};
+
+/// Set by the Ctrl-C handler; the loop stops cleanly at the next step.
+pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// How to run.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// Output directory (None: `runs/<scenario>`, never overwriting).
+    pub out: Option<PathBuf>,
+    /// Base folder of default output directories.
+    pub runs_dir: PathBuf,
+    /// Replace nureru's files in an existing `out`.
+    pub force: bool,
+    /// Override the number of steps.
+    pub steps: Option<u64>,
+    /// Override the end time [s].
+    pub end_time: Option<f64>,
+    /// Run even when dt exceeds a stability limit.
+    pub allow_unstable_dt: bool,
+    /// No progress output.
+    pub quiet: bool,
+}
+
+/// Anything that stops a run before it starts, or an output failure.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// Bad scenario.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// Unstable dt.
+    #[error(transparent)]
+    Unstable(#[from] stability::UnstableDt),
+    /// Output failure.
+    #[error(transparent)]
+    Io(#[from] io::IoError),
+    /// Output failure (plain std).
+    #[error("writing {path}: {source}")]
+    Write {
+        /// File.
+        path: PathBuf,
+        /// OS error.
+        source: std::io::Error,
+    },
+}
+
+/// The result of a run that started.
+#[derive(Debug)]
+pub struct RunOutcome {
+    /// Where the files are.
+    pub dir: PathBuf,
+    /// What summary.json says.
+    pub summary: Summary,
+}
+
+impl RunOutcome {
+    /// Whether the run completed (or was interrupted by the user) without diverging.
+    pub fn ok(&self) -> bool {
+        self.summary.status == "completed" || self.summary.status == "interrupted"
+    }
+}
+
+/// Prepare a simulation: validate geometry and dt.
+pub fn prepare(
+    sc: Scenario,
+    allow_unstable_dt: bool,
+) -> Result<(Simulation, Vec<stability::Limit>), RunError> {
+    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| sc.error_at(&k, m))?;
+    let g = Vec3::from(sc.numerics.gravity);
+    let dir = if g.norm() > 0.0 {
+        g.normalize()
+    } else {
+        Vec3::z()
+    };
+    let nf = sim.particles.n_fluid();
+    let h = measure::extent_along(&sim.particles.pos[..nf], &dir) + sc.numerics.l0;
+    let limits = stability::limits(&sc, h);
+    stability::check(
+        &sc,
+        &limits,
+        allow_unstable_dt || sc.numerics.allow_unstable_dt,
+    )?;
+    Ok((sim, limits))
+}
+
+fn write_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+    move |source| RunError::Write {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Run a scenario with outputs.
+pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> {
+    if let Some(s) = opts.steps {
+        sc.numerics.steps = Some(s);
+        sc.numerics.end_time = None;
+    }
+    if let Some(t) = opts.end_time {
+        sc.numerics.end_time = Some(t);
+        sc.numerics.steps = None;
+    }
+    let (mut sim, limits) = prepare(sc.clone(), opts.allow_unstable_dt)?;
+    let dir =
+        io::outdir::prepare_output_dir(opts.out.as_deref(), &opts.runs_dir, &sc.name, opts.force)?;
+    let scen_path = dir.join("scenario.toml");
+    std::fs::write(&scen_path, sc.to_toml()).map_err(write_err(&scen_path))?;
+    let total = sc.total_steps();
+    let mut frames = Frames::new(&dir, &sim)?;
+    let series_path = dir.join("series.csv");
+    let mut columns: Vec<String> = [
+        "step",
+        "time_s",
+        "kinetic_energy_j",
+        "max_speed_m_s",
+        "ppe_iterations",
+        "ppe_residual",
+        "ppe_rows",
+        "dirichlet",
+        "ms_step",
+        "fluid_particles",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    if sc.measure.surge_front {
+        columns.push("surge_front_m".into());
+    }
+    let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
+
+    let mut summary = Summary {
+        scenario: sc.name.clone(),
+        status: "running".into(),
+        particles: Counts {
+            fluid: sim.particles.n_fluid(),
+            wall: sim.particles.count(Kind::Wall),
+            dummy: sim.particles.count(Kind::Dummy),
+            ..Default::default()
+        },
+        threads: rayon::current_num_threads(),
+        stability: limits,
+        version: env!("CARGO_PKG_VERSION").into(),
+        ..Default::default()
+    };
+    summary.write(&dir.join("summary.json"))?;
+    frames.write(&sim)?;
+
+    let mut step_ms = Vec::with_capacity(total as usize);
+    let mut iters = Vec::with_capacity(total as usize);
+    let mut phases = [0.0f64; 5];
+    let mut rows_sum = 0.0;
+    let mut prog = progress::Progress::new(total, &sc.name, opts.quiet);
+    let frame_dt = sc.output.frame_interval;
+    let mut next_frame = frame_dt;
+    let started = Instant::now();
+    let mut status = "completed";
+    let mut message = None;
+    while sim.steps < total {
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            status = "interrupted";
+            message = Some(format!("interrupted by the user at step {}", sim.steps));
+            break;
+        }
+        let t = Instant::now();
+        match sim.step() {
+            Ok(st) => {
+                step_ms.push(t.elapsed().as_secs_f64() * 1e3);
+                iters.push(st.ppe_iterations as f64);
+                rows_sum += st.ppe_rows as f64;
+                for (acc, v) in phases.iter_mut().zip([
+                    st.neighbours_ms,
+                    st.explicit_ms,
+                    st.assembly_ms,
+                    st.solve_ms,
+                    st.correction_ms,
+                ]) {
+                    *acc += v;
+                }
+            }
+            Err(e) => {
+                status = "diverged";
+                message = Some(match &e {
+                    SimError::Diverged { .. } => format!(
+                        "{e}; the last good frame (t = {:.6e} s) was written",
+                        sim.time
+                    ),
+                    SimError::NoFluid(_) => e.to_string(),
+                });
+                break;
+            }
+        }
+        if sim.steps % sc.output.series_every == 0 || sim.steps == total {
+            let mut row = vec![
+                sim.steps as f64,
+                sim.time,
+                sim.kinetic_energy(),
+                sim.max_speed(),
+                sim.stats.ppe_iterations as f64,
+                sim.stats.ppe_residual,
+                sim.stats.ppe_rows as f64,
+                sim.stats.dirichlet as f64,
+                *step_ms.last().unwrap_or(&0.0),
+                sim.particles.n_fluid() as f64,
+            ];
+            if sc.measure.surge_front {
+                row.push(measure::surge_front(&sim));
+            }
+            series.row(&row).map_err(write_err(&series_path))?;
+        }
+        if frame_dt > 0.0 && sim.time >= next_frame - 1e-12 {
+            frames.write(&sim)?;
+            while next_frame <= sim.time + 1e-12 {
+                next_frame += frame_dt;
+            }
+        }
+        prog.update(sim.steps, sim.time);
+    }
+    prog.finish();
+    if frames.last_time() != Some(sim.time) {
+        frames.write(&sim)?;
+    }
+    let n = step_ms.len().max(1) as f64;
+    summary.status = status.into();
+    summary.message = message;
+    summary.steps = sim.steps;
+    summary.sim_time_s = sim.time;
+    summary.wall_time_s = started.elapsed().as_secs_f64();
+    summary.ms_per_step = Stat::of(&step_ms);
+    summary.ppe_iterations = Stat::of(&iters);
+    summary.ppe_rows_mean = rows_sum / n;
+    summary.peak_memory_mb = io::memory::peak_memory_mb();
+    summary.particles.fluid_final = sim.particles.n_fluid();
+    summary.particles.removed = sim.removed;
+    for (name, v) in ["neighbours", "explicit", "assembly", "solve", "correction"]
+        .iter()
+        .zip(phases)
+    {
+        summary.phase_ms_per_step.insert(name.to_string(), v / n);
+    }
+    let mut fin = BTreeMap::new();
+    fin.insert("kinetic_energy_j".into(), sim.kinetic_energy());
+    fin.insert("max_speed_m_s".into(), sim.max_speed());
+    summary.final_state = fin;
+    if sc.measure.surge_front {
+        summary
+            .measurements
+            .insert("surge_front_m".into(), measure::surge_front(&sim));
+    }
+    summary.write(&dir.join("summary.json"))?;
+    Ok(RunOutcome { dir, summary })
+}
+
+/// Frame writer: `frames/solid.vtu` once, `frames/fluid_NNNNNN.vtu` per frame, `run.pvd`.
+struct Frames {
+    dir: PathBuf,
+    pvd: PvdWriter,
+    fields: Vec<String>,
+    count: usize,
+    last: Option<f64>,
+}
+
+impl Frames {
+    fn new(dir: &Path, sim: &Simulation) -> Result<Self, RunError> {
+        let nf = sim.particles.n_fluid();
+        let p = &sim.particles;
+        let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
+        let kind: Vec<i32> = p.kind[nf..].iter().map(|k| k.code()).collect();
+        let id: Vec<i32> = p.id[nf..].iter().map(|&i| i as i32).collect();
+        vtu::write_vtu(
+            &dir.join("frames/solid.vtu"),
+            &pts,
+            &[
+                vtu::Field {
+                    name: "kind",
+                    data: vtu::FieldData::Int(&kind),
+                },
+                vtu::Field {
+                    name: "id",
+                    data: vtu::FieldData::Int(&id),
+                },
+            ],
+        )?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            pvd: PvdWriter::new(dir.join("run.pvd")),
+            fields: sim.scenario.output.fields.clone(),
+            count: 0,
+            last: None,
+        })
+    }
+
+    fn last_time(&self) -> Option<f64> {
+        self.last
+    }
+
+    fn write(&mut self, sim: &Simulation) -> Result<(), RunError> {
+        let nf = sim.particles.n_fluid();
+        let p = &sim.particles;
+        let pts: Vec<[f64; 3]> = p.pos[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
+        let vel: Vec<[f64; 3]> = p.vel[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
+        let kind: Vec<i32> = p.kind[..nf].iter().map(|k| k.code()).collect();
+        let id: Vec<i32> = p.id[..nf].iter().map(|&i| i as i32).collect();
+        let nd: Vec<f64> = (0..nf)
+            .map(|i| sim.number_density.get(i).copied().unwrap_or(0.0))
+            .collect();
+        let fs: Vec<i32> = (0..nf)
+            .map(|i| sim.free_surface.get(i).copied().unwrap_or(false) as i32)
+            .collect();
+        let mut fields = Vec::new();
+        for f in &self.fields {
+            let data = match f.as_str() {
+                "velocity" => vtu::FieldData::Vector(&vel),
+                "pressure" => vtu::FieldData::Scalar(&p.press[..nf]),
+                "number_density" => vtu::FieldData::Scalar(&nd),
+                "free_surface" => vtu::FieldData::Int(&fs),
+                "kind" => vtu::FieldData::Int(&kind),
+                "id" => vtu::FieldData::Int(&id),
+                _ => continue,
+            };
+            fields.push(vtu::Field {
+                name: f.as_str(),
+                data,
+            });
+        }
+        let name = format!("frames/fluid_{:06}.vtu", self.count);
+        vtu::write_vtu(&self.dir.join(&name), &pts, &fields)?;
+        self.pvd.push(sim.time, name, 0)?;
+        self.pvd.push(sim.time, "frames/solid.vtu", 1)?;
+        self.count += 1;
+        self.last = Some(sim.time);
+        Ok(())
+    }
+}

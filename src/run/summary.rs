@@ -1,0 +1,128 @@
+//! `summary.json` and `series.csv` (the output contract of DESIGN.md).
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+/// Particle counts.
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct Counts {
+    /// Fluid particles at the start.
+    pub fluid: usize,
+    /// Wall particles.
+    pub wall: usize,
+    /// Dummy wall particles.
+    pub dummy: usize,
+    /// Fluid particles at the end.
+    pub fluid_final: usize,
+    /// Fluid particles removed for leaving the domain.
+    pub removed: usize,
+}
+
+/// Mean and median.
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct Stat {
+    /// Mean.
+    pub mean: f64,
+    /// Median.
+    pub median: f64,
+    /// Maximum.
+    pub max: f64,
+}
+
+impl Stat {
+    /// Statistics of a sample (zeros when empty).
+    pub fn of(v: &[f64]) -> Self {
+        if v.is_empty() {
+            return Self::default();
+        }
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let m = s.len() / 2;
+        let median = if s.len() % 2 == 1 {
+            s[m]
+        } else {
+            0.5 * (s[m - 1] + s[m])
+        };
+        Self {
+            mean: s.iter().sum::<f64>() / s.len() as f64,
+            median,
+            max: s[s.len() - 1],
+        }
+    }
+}
+
+/// The run summary.
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// `completed`, `diverged`, `interrupted`, `running`.
+    pub status: String,
+    /// Human-readable diagnosis for a run that did not complete.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+    /// Particle counts.
+    pub particles: Counts,
+    /// Steps done.
+    pub steps: u64,
+    /// Simulated time [s].
+    pub sim_time_s: f64,
+    /// Wall-clock time of the stepping loop [s].
+    pub wall_time_s: f64,
+    /// Wall time per step [ms].
+    pub ms_per_step: Stat,
+    /// Mean wall time per step of each phase [ms].
+    pub phase_ms_per_step: BTreeMap<String, f64>,
+    /// Peak resident memory [MB].
+    pub peak_memory_mb: Option<f64>,
+    /// PCG iterations per step.
+    pub ppe_iterations: Stat,
+    /// Mean number of PPE unknowns.
+    pub ppe_rows_mean: f64,
+    /// Threads used.
+    pub threads: usize,
+    /// Time-step limits checked before the run.
+    pub stability: Vec<crate::stability::Limit>,
+    /// Final diagnostics (kinetic energy, max speed, ...).
+    pub final_state: BTreeMap<String, f64>,
+    /// Scenario measurements at the end (e.g. `surge_front_m`).
+    #[serde(flatten)]
+    pub measurements: BTreeMap<String, f64>,
+    /// nureru version.
+    pub version: String,
+}
+
+impl Summary {
+    /// Write atomically as pretty JSON.
+    pub fn write(&self, path: &Path) -> Result<(), crate::io::IoError> {
+        let text = serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into());
+        crate::io::write_atomic(path, text.as_bytes())
+    }
+}
+
+/// Appends one CSV row per recorded step, flushed every row.
+pub struct Series {
+    file: std::io::BufWriter<std::fs::File>,
+    columns: Vec<String>,
+}
+
+impl Series {
+    /// Create the file with a header.
+    pub fn create(path: &Path, columns: Vec<String>) -> std::io::Result<Self> {
+        let mut file = std::io::BufWriter::new(std::fs::File::create(path)?);
+        writeln!(file, "{}", columns.join(","))?;
+        Ok(Self { file, columns })
+    }
+    /// Column names.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+    /// Write one row (same order as the columns).
+    pub fn row(&mut self, values: &[f64]) -> std::io::Result<()> {
+        let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
+        writeln!(self.file, "{}", line.join(","))?;
+        self.file.flush()
+    }
+}

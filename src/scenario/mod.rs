@@ -1,0 +1,421 @@
+//! Scenario files: TOML in SI units → a validated, typed [`Scenario`].
+//!
+//! Unknown keys, wrong types and impossible values are rejected with the key and the line
+//! (see [`error`]). Built-in scenarios are embedded in the binary ([`builtin`]).
+
+pub mod builtin;
+pub mod error;
+mod validate;
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+pub use error::ScenarioError;
+
+/// A whole scenario file.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short name, used for the default output directory.
+    pub name: String,
+    /// One-line description shown by `nureru scenarios`.
+    #[serde(default)]
+    pub description: String,
+    /// Resolution, time stepping, radii, gravity.
+    pub numerics: Numerics,
+    /// Pressure Poisson equation and its solver.
+    #[serde(default)]
+    pub pressure: PressureParams,
+    /// Which material the liquid is.
+    pub fluid: FluidSpec,
+    /// Material table (liquids; solids get surface energies later).
+    #[serde(default)]
+    pub materials: BTreeMap<String, Material>,
+    /// Shapes that make the initial particles.
+    pub geometry: Vec<Geometry>,
+    /// Simulation box: fluid particles leaving it are removed.
+    #[serde(default)]
+    pub domain: DomainSpec,
+    /// Frames, series and fields written.
+    #[serde(default)]
+    pub output: OutputSpec,
+    /// Run-time measurements.
+    #[serde(default)]
+    pub measure: MeasureSpec,
+    /// Where the scenario came from (origin, text), to point errors found later at a line.
+    #[serde(skip)]
+    pub source: Option<(String, String)>,
+}
+
+/// `[numerics]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Numerics {
+    /// Particle spacing l0 [m].
+    pub l0: f64,
+    /// Time step [s].
+    pub dt: f64,
+    /// End time [s] (one of `end_time`, `steps`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub end_time: Option<f64>,
+    /// Number of steps (one of `end_time`, `steps`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steps: Option<u64>,
+    /// Gradient/divergence radius in l0 (METHOD §2: 2.1).
+    #[serde(default = "d_re_grad")]
+    pub re_grad: f64,
+    /// Laplacian radius in l0 (3.1).
+    #[serde(default = "d_re_lap")]
+    pub re_lap: f64,
+    /// Number-density radius in l0 (2.1, METHOD A29).
+    #[serde(default = "d_re_grad")]
+    pub re_nd: f64,
+    /// Gravity [m/s²] (METHOD §2: (0, 0, -9.81)).
+    #[serde(default = "d_gravity")]
+    pub gravity: [f64; 3],
+    /// Largest admissible Courant number u dt / l0 (METHOD §9.1 step 8: 0.2).
+    #[serde(default = "d_courant")]
+    pub courant_max: f64,
+    /// Velocity scale for the Courant check [m/s]; default from gravity and fluid height.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_scale: Option<f64>,
+    /// Run even if dt exceeds a stability limit.
+    #[serde(default)]
+    pub allow_unstable_dt: bool,
+    /// Re-sort fluid particles by cell every this many steps (0 = never).
+    #[serde(default = "d_resort")]
+    pub resort_every: u64,
+    /// A velocity above `blowup_courant · l0 / dt` marks the run as diverged.
+    #[serde(default = "d_blowup")]
+    pub blowup_courant: f64,
+}
+
+/// `[pressure]`: PPE (METHOD §4.4, §4.5) and PCG.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PressureParams {
+    /// Relative residual ‖r‖/‖b‖ at which PCG stops.
+    pub tolerance: f64,
+    /// Iteration cap of PCG.
+    pub max_iterations: u32,
+    /// Tanaka–Masunaga relaxation γ_TM (METHOD A21: 0.05).
+    pub gamma_tm: f64,
+    /// Quasi-compressibility α [1/Pa] (4.5e-10).
+    pub compressibility: f64,
+    /// Free-surface threshold β: n* < β n0 (0.97).
+    pub beta: f64,
+    /// Combine the number-density test with Marrone's geometric test (I3).
+    pub marrone: bool,
+    /// Marrone scan radius h in l0 (METHOD A19: 1.05).
+    pub marrone_h: f64,
+    /// Clip negative pressures to 0 after the solve (METHOD §4.4).
+    pub clip_negative: bool,
+    /// Monaghan repulsion for negative pressures ε₋ (I2: 0.2).
+    pub monaghan_eps_neg: f64,
+    /// Monaghan repulsion for positive pressures ε₊ (I2: 0.01).
+    pub monaghan_eps_pos: f64,
+    /// Monaghan exponent n (I2: 4).
+    pub monaghan_power: i32,
+}
+
+/// `[fluid]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidSpec {
+    /// Name in `[materials]` or in the built-in library (`water`).
+    pub material: String,
+}
+
+/// `[materials.NAME]`.
+#[derive(Debug, Clone, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    /// Density [kg/m³] (liquids).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
+    /// Dynamic viscosity [Pa s] (liquids).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub viscosity: Option<f64>,
+    /// Where the values come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
+/// Optional rotation of a solid about a pivot.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotation {
+    /// Rotation axis (normalised internally).
+    pub axis: [f64; 3],
+    /// Angle [degrees], right-handed about `axis`.
+    pub angle_deg: f64,
+    /// Pivot point [m] (default: origin).
+    #[serde(default)]
+    pub pivot: [f64; 3],
+}
+
+/// One `[[geometry]]` entry. Shapes fill points of the global lattice `l0·(i, j, k)`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Geometry {
+    /// Fluid block: lattice points with `min ≤ p ≤ max` (particle-centre extents).
+    Box {
+        /// Lower corner [m].
+        min: [f64; 3],
+        /// Upper corner [m].
+        max: [f64; 3],
+    },
+    /// Fluid sphere: lattice points with `|p - center| < radius`.
+    Sphere {
+        /// Centre [m].
+        center: [f64; 3],
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Fluid hemisphere on a plane: `|p - c| < radius` and `p.z ≥ c.z` (METHOD §10.1: 2,222
+    /// particles for radius 10 l0 centred on a lattice point).
+    Hemisphere {
+        /// Centre of the flat face (on the first liquid layer) [m].
+        center: [f64; 3],
+        /// Radius [m].
+        radius: f64,
+    },
+    /// Fluid spherical cap resting on a plane with a given contact angle.
+    Cap {
+        /// Centre of the base disc, on the first liquid layer [m].
+        base_center: [f64; 3],
+        /// Contact angle of the cap [degrees].
+        contact_angle_deg: f64,
+        /// Sphere radius of the cap [m] (give this or `volume`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        radius: Option<f64>,
+        /// Cap volume [m³] (give this or `radius`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        volume: Option<f64>,
+    },
+    /// Flat plate: top layer at `center.z`, `wall_layers` wall then `dummy_layers` dummy layers.
+    Plate {
+        /// Centre of the top particle layer [m].
+        center: [f64; 3],
+        /// Number of particles along x and y.
+        count: [u32; 2],
+        /// Wall layers (PPE rows).
+        #[serde(default = "d_one")]
+        wall_layers: u32,
+        /// Dummy layers below.
+        #[serde(default = "d_three")]
+        dummy_layers: u32,
+        /// Optional tilt.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rotate: Option<Rotation>,
+    },
+    /// Tank around the inner region `[min, max]` (particle-centre extents of the fluid space).
+    Tank {
+        /// Inner lower corner [m].
+        min: [f64; 3],
+        /// Inner upper corner [m].
+        max: [f64; 3],
+        /// Wall layers.
+        #[serde(default = "d_one")]
+        wall_layers: u32,
+        /// Dummy layers outside the wall layers.
+        #[serde(default = "d_three")]
+        dummy_layers: u32,
+        /// Closed lid on top.
+        #[serde(default)]
+        closed: bool,
+        /// Optional tilt.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        rotate: Option<Rotation>,
+    },
+}
+
+/// `[domain]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DomainSpec {
+    /// Lower corner [m] (default: particle bounding box − margin).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub min: Option<[f64; 3]>,
+    /// Upper corner [m] (default: particle bounding box + margin).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<[f64; 3]>,
+    /// Margin around the particle bounding box, in l0.
+    pub margin: f64,
+}
+
+/// `[output]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputSpec {
+    /// Simulated time between frames [s] (0 = only first and last frame).
+    pub frame_interval: f64,
+    /// A series.csv row every this many steps.
+    pub series_every: u64,
+    /// Per-particle fields in frames.
+    pub fields: Vec<String>,
+}
+
+/// `[measure]`.
+#[derive(Debug, Clone, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeasureSpec {
+    /// Record the surge-front position (largest x of the liquid, + l0/2) in series.csv.
+    pub surge_front: bool,
+}
+
+/// Per-particle fields a frame may contain.
+pub const FIELD_NAMES: &[&str] = &[
+    "velocity",
+    "pressure",
+    "number_density",
+    "free_surface",
+    "kind",
+    "id",
+];
+
+fn d_re_grad() -> f64 {
+    2.1
+}
+fn d_re_lap() -> f64 {
+    3.1
+}
+fn d_gravity() -> [f64; 3] {
+    [0.0, 0.0, -9.81]
+}
+fn d_courant() -> f64 {
+    0.2
+}
+fn d_resort() -> u64 {
+    20
+}
+fn d_blowup() -> f64 {
+    1.0
+}
+fn d_one() -> u32 {
+    1
+}
+fn d_three() -> u32 {
+    3
+}
+
+impl Default for PressureParams {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-8,
+            max_iterations: 2000,
+            gamma_tm: 0.05,
+            compressibility: 4.5e-10,
+            beta: 0.97,
+            marrone: true,
+            marrone_h: 1.05,
+            clip_negative: true,
+            monaghan_eps_neg: 0.2,
+            monaghan_eps_pos: 0.01,
+            monaghan_power: 4,
+        }
+    }
+}
+
+impl Default for DomainSpec {
+    fn default() -> Self {
+        Self {
+            min: None,
+            max: None,
+            margin: 10.0,
+        }
+    }
+}
+
+impl Default for OutputSpec {
+    fn default() -> Self {
+        Self {
+            frame_interval: 0.0,
+            series_every: 10,
+            fields: FIELD_NAMES.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+}
+
+/// Liquid properties resolved from `[fluid]` and the material tables.
+#[derive(Debug, Clone, Copy)]
+pub struct Liquid {
+    /// Density ρ [kg/m³].
+    pub density: f64,
+    /// Dynamic viscosity μ [Pa s].
+    pub viscosity: f64,
+}
+
+impl Scenario {
+    /// Parse and validate TOML text; `origin` names the file in error messages.
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self, ScenarioError> {
+        let sc: Scenario = toml::from_str(text).map_err(|e| error::from_toml(e, text, origin))?;
+        let mut sc = sc;
+        validate::validate(&sc).map_err(|(key, msg)| error::at_key(text, origin, &key, msg))?;
+        sc.source = Some((origin.to_string(), text.to_string()));
+        Ok(sc)
+    }
+
+    /// Parse, apply `key=value` overrides (TOML values, dotted keys), then validate.
+    pub fn from_toml_with_overrides(
+        text: &str,
+        origin: &str,
+        overrides: &[String],
+    ) -> Result<Self, ScenarioError> {
+        let base = Self::from_toml(text, origin)?;
+        if overrides.is_empty() {
+            return Ok(base);
+        }
+        let mut table: toml::Table =
+            toml::from_str(text).map_err(|e| error::from_toml(e, text, origin))?;
+        for o in overrides {
+            error::apply_override(&mut table, o)?;
+        }
+        let merged = toml::to_string(&table).map_err(|e| ScenarioError::Override {
+            setting: overrides.join(" "),
+            message: e.to_string(),
+        })?;
+        let set_origin = format!("{origin} after --set {}", overrides.join(" --set "));
+        Self::from_toml(&merged, &set_origin)
+    }
+
+    /// The liquid's density and viscosity (validated to exist).
+    pub fn liquid(&self) -> Liquid {
+        let m = self.material(&self.fluid.material).unwrap_or_default();
+        Liquid {
+            density: m.density.unwrap_or(f64::NAN),
+            viscosity: m.viscosity.unwrap_or(f64::NAN),
+        }
+    }
+
+    /// A material from the scenario's table, else from the built-in library.
+    pub fn material(&self, name: &str) -> Option<Material> {
+        self.materials
+            .get(name)
+            .cloned()
+            .or_else(|| builtin::material(name))
+    }
+
+    /// Number of steps to run (from `steps` or `end_time / dt`).
+    pub fn total_steps(&self) -> u64 {
+        match (self.numerics.steps, self.numerics.end_time) {
+            (Some(s), _) => s,
+            (None, Some(t)) => (t / self.numerics.dt - 1e-9).ceil().max(0.0) as u64,
+            (None, None) => 0,
+        }
+    }
+
+    /// An error found after parsing (e.g. while building the geometry), at its key's line.
+    pub fn error_at(&self, key: &str, message: String) -> ScenarioError {
+        let (origin, text) = self
+            .source
+            .clone()
+            .unwrap_or_else(|| (self.name.clone(), String::new()));
+        error::at_key(&text, &origin, key, message)
+    }
+
+    /// The scenario as normalised TOML (what was actually run).
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).unwrap_or_default()
+    }
+}

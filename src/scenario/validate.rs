@@ -1,0 +1,243 @@
+//! Value checks after parsing: every impossible value is reported with its dotted key.
+
+use super::{FIELD_NAMES, Geometry, Scenario};
+
+type Check = Result<(), (String, String)>;
+
+fn positive(key: &str, v: f64) -> Check {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err((key.into(), format!("must be a finite number > 0 (got {v})")))
+    }
+}
+
+fn non_negative(key: &str, v: f64) -> Check {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err((key.into(), format!("must be a finite number ≥ 0 (got {v})")))
+    }
+}
+
+fn finite3(key: &str, v: &[f64; 3]) -> Check {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err((key.into(), format!("must be finite (got {v:?})")))
+    }
+}
+
+fn ordered(key: &str, min: &[f64; 3], max: &[f64; 3]) -> Check {
+    finite3(&format!("{key}.min"), min)?;
+    finite3(&format!("{key}.max"), max)?;
+    if (0..3).all(|a| min[a] <= max[a]) {
+        Ok(())
+    } else {
+        Err((
+            format!("{key}.max"),
+            format!("must be ≥ min on every axis (min {min:?}, max {max:?})"),
+        ))
+    }
+}
+
+/// Check every value of a parsed scenario; the first problem is returned as (key, message).
+pub fn validate(sc: &Scenario) -> Check {
+    if sc.name.trim().is_empty() {
+        return Err(("name".into(), "must not be empty".into()));
+    }
+    let n = &sc.numerics;
+    positive("numerics.l0", n.l0)?;
+    positive("numerics.dt", n.dt)?;
+    match (n.end_time, n.steps) {
+        (Some(t), None) => positive("numerics.end_time", t)?,
+        (None, Some(_)) => {}
+        (Some(_), Some(_)) => {
+            return Err((
+                "numerics.steps".into(),
+                "give either `steps` or `end_time`, not both".into(),
+            ));
+        }
+        (None, None) => {
+            return Err(("numerics".into(), "needs `end_time` [s] or `steps`".into()));
+        }
+    }
+    for (k, v) in [
+        ("numerics.re_grad", n.re_grad),
+        ("numerics.re_lap", n.re_lap),
+        ("numerics.re_nd", n.re_nd),
+    ] {
+        if !(v.is_finite() && v > 1.0 && v < 10.0) {
+            return Err((
+                k.into(),
+                format!("must be between 1 and 10 (in l0), got {v}"),
+            ));
+        }
+    }
+    finite3("numerics.gravity", &n.gravity)?;
+    if !(n.courant_max > 0.0 && n.courant_max <= 1.0) {
+        return Err((
+            "numerics.courant_max".into(),
+            format!("must be in (0, 1], got {}", n.courant_max),
+        ));
+    }
+    if let Some(v) = n.velocity_scale {
+        positive("numerics.velocity_scale", v)?;
+    }
+    positive("numerics.blowup_courant", n.blowup_courant)?;
+
+    let p = &sc.pressure;
+    if !(p.tolerance > 0.0 && p.tolerance < 1.0) {
+        return Err((
+            "pressure.tolerance".into(),
+            format!("must be in (0, 1), got {}", p.tolerance),
+        ));
+    }
+    if p.max_iterations == 0 {
+        return Err(("pressure.max_iterations".into(), "must be ≥ 1".into()));
+    }
+    non_negative("pressure.gamma_tm", p.gamma_tm)?;
+    non_negative("pressure.compressibility", p.compressibility)?;
+    if !(p.beta > 0.0 && p.beta < 1.0) {
+        return Err((
+            "pressure.beta".into(),
+            format!("must be in (0, 1), got {}", p.beta),
+        ));
+    }
+    positive("pressure.marrone_h", p.marrone_h)?;
+    non_negative("pressure.monaghan_eps_neg", p.monaghan_eps_neg)?;
+    non_negative("pressure.monaghan_eps_pos", p.monaghan_eps_pos)?;
+    if !(1..=12).contains(&p.monaghan_power) {
+        return Err((
+            "pressure.monaghan_power".into(),
+            format!("must be between 1 and 12, got {}", p.monaghan_power),
+        ));
+    }
+
+    for (name, m) in &sc.materials {
+        if let Some(d) = m.density {
+            positive(&format!("materials.{name}.density"), d)?;
+        }
+        if let Some(v) = m.viscosity {
+            non_negative(&format!("materials.{name}.viscosity"), v)?;
+        }
+    }
+    let Some(liquid) = sc.material(&sc.fluid.material) else {
+        return Err((
+            "fluid.material".into(),
+            format!(
+                "unknown material `{}` (define [materials.{}] or use a built-in one)",
+                sc.fluid.material, sc.fluid.material
+            ),
+        ));
+    };
+    if liquid.density.is_none() {
+        return Err((
+            format!("materials.{}.density", sc.fluid.material),
+            "the liquid needs a density".into(),
+        ));
+    }
+    if liquid.viscosity.is_none() {
+        return Err((
+            format!("materials.{}.viscosity", sc.fluid.material),
+            "the liquid needs a viscosity".into(),
+        ));
+    }
+
+    if sc.geometry.is_empty() {
+        return Err((
+            "geometry".into(),
+            "needs at least one [[geometry]] entry".into(),
+        ));
+    }
+    for (i, g) in sc.geometry.iter().enumerate() {
+        let key = format!("geometry[{i}]");
+        match g {
+            Geometry::Box { min, max } => ordered(&key, min, max)?,
+            Geometry::Sphere { center, radius } | Geometry::Hemisphere { center, radius } => {
+                finite3(&format!("{key}.center"), center)?;
+                positive(&format!("{key}.radius"), *radius)?;
+            }
+            Geometry::Cap {
+                base_center,
+                contact_angle_deg,
+                radius,
+                volume,
+            } => {
+                finite3(&format!("{key}.base_center"), base_center)?;
+                if !(*contact_angle_deg > 0.0 && *contact_angle_deg < 180.0) {
+                    return Err((
+                        format!("{key}.contact_angle_deg"),
+                        format!("must be in (0, 180) degrees, got {contact_angle_deg}"),
+                    ));
+                }
+                match (radius, volume) {
+                    (Some(r), None) => positive(&format!("{key}.radius"), *r)?,
+                    (None, Some(v)) => positive(&format!("{key}.volume"), *v)?,
+                    _ => {
+                        return Err((key, "give exactly one of `radius` or `volume`".into()));
+                    }
+                }
+            }
+            Geometry::Plate {
+                center,
+                count,
+                wall_layers,
+                rotate,
+                ..
+            } => {
+                finite3(&format!("{key}.center"), center)?;
+                if count[0] == 0 || count[1] == 0 {
+                    return Err((format!("{key}.count"), "must be ≥ 1 on both axes".into()));
+                }
+                if *wall_layers == 0 {
+                    return Err((format!("{key}.wall_layers"), "must be ≥ 1".into()));
+                }
+                check_rotation(&key, rotate)?;
+            }
+            Geometry::Tank {
+                min,
+                max,
+                wall_layers,
+                rotate,
+                ..
+            } => {
+                ordered(&key, min, max)?;
+                if *wall_layers == 0 {
+                    return Err((format!("{key}.wall_layers"), "must be ≥ 1".into()));
+                }
+                check_rotation(&key, rotate)?;
+            }
+        }
+    }
+    if let (Some(a), Some(b)) = (sc.domain.min, sc.domain.max) {
+        ordered("domain", &a, &b)?;
+    }
+    non_negative("domain.margin", sc.domain.margin)?;
+    non_negative("output.frame_interval", sc.output.frame_interval)?;
+    if sc.output.series_every == 0 {
+        return Err(("output.series_every".into(), "must be ≥ 1".into()));
+    }
+    for (i, f) in sc.output.fields.iter().enumerate() {
+        if !FIELD_NAMES.contains(&f.as_str()) {
+            return Err((
+                format!("output.fields[{i}]"),
+                format!("unknown field `{f}`; known: {}", FIELD_NAMES.join(", ")),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_rotation(key: &str, rotate: &Option<super::Rotation>) -> Check {
+    if let Some(r) = rotate {
+        finite3(&format!("{key}.rotate.axis"), &r.axis)?;
+        if r.axis.iter().map(|x| x * x).sum::<f64>() == 0.0 {
+            return Err((format!("{key}.rotate.axis"), "must not be zero".into()));
+        }
+        if !r.angle_deg.is_finite() {
+            return Err((format!("{key}.rotate.angle_deg"), "must be finite".into()));
+        }
+    }
+    Ok(())
+}

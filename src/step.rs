@@ -1,0 +1,512 @@
+//! The simulation state and one time step, in the order of METHOD §9.1:
+//! neighbours → surface-tension stage → explicit predictor → number density and free
+//! surface at r* → PPE → pressure correction → diagnostics.
+
+use crate::free_surface::DirichletTest;
+use crate::geometry;
+use crate::kernel::{Radii, weight};
+use crate::models::{SurfaceContext, SurfaceForce};
+use crate::neighbors::{Bins, CellGrid, NeighborLists};
+use crate::operators::monaghan2000::Repulsion;
+use crate::operators::{Cloud, iribe_nakaza2010, koshizuka_oka1996 as ko};
+use crate::particles::{Kind, Particles, Vec3};
+use crate::pressure::pcg;
+use crate::pressure::tanaka_masunaga2010::{self as tm, NO_ROW, Row, Source};
+use crate::reduce;
+use crate::scenario::{Liquid, Scenario};
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Why a step failed.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// NaN or exploding velocity; the state was restored to the start of the step.
+    #[error("diverged at step {step} (t = {time:.6e} s): particle id {particle} {reason}")]
+    Diverged {
+        /// Step that failed.
+        step: u64,
+        /// Simulated time at its start.
+        time: f64,
+        /// Persistent id of the first offending particle.
+        particle: u32,
+        /// What was wrong.
+        reason: String,
+    },
+    /// Every fluid particle has left the domain.
+    #[error("no fluid particle left in the domain at step {0}")]
+    NoFluid(u64),
+}
+
+/// Timings [ms] and solver figures of the last step.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StepStats {
+    /// Neighbour search (incl. re-sort).
+    pub neighbours_ms: f64,
+    /// Explicit terms: number density, surface forces, viscosity, predictor, free surface.
+    pub explicit_ms: f64,
+    /// PPE assembly (divergence, rows, matrix).
+    pub assembly_ms: f64,
+    /// PPE solve.
+    pub solve_ms: f64,
+    /// Pressure correction and diagnostics.
+    pub correction_ms: f64,
+    /// PCG iterations.
+    pub ppe_iterations: u32,
+    /// Final PCG relative residual.
+    pub ppe_residual: f64,
+    /// PPE unknowns.
+    pub ppe_rows: usize,
+    /// Non-zeros of the PPE matrix.
+    pub ppe_nnz: usize,
+    /// Dirichlet (free-surface) particles.
+    pub dirichlet: usize,
+    /// Fluid particles removed for leaving the domain in this step.
+    pub removed: usize,
+}
+
+impl StepStats {
+    /// Total wall time of the step [ms].
+    pub fn total_ms(&self) -> f64 {
+        self.neighbours_ms
+            + self.explicit_ms
+            + self.assembly_ms
+            + self.solve_ms
+            + self.correction_ms
+    }
+}
+
+/// A running simulation.
+pub struct Simulation {
+    /// The validated scenario.
+    pub scenario: Scenario,
+    /// All particles (fluid first).
+    pub particles: Particles,
+    /// Radii and lattice constants.
+    pub radii: Radii,
+    /// Liquid properties.
+    pub liquid: Liquid,
+    /// Simulated time [s].
+    pub time: f64,
+    /// Steps done.
+    pub steps: u64,
+    /// Fluid particles removed so far (left the domain).
+    pub removed: usize,
+    /// Figures of the last step.
+    pub stats: StepStats,
+    /// Number density at r* of the last step (0 for particles without a list).
+    pub number_density: Vec<f64>,
+    /// Dirichlet (free-surface) flag of the last step.
+    pub free_surface: Vec<bool>,
+    /// Surface-tension stage models.
+    pub forces: Vec<Box<dyn SurfaceForce>>,
+    gravity: Vec3,
+    grid: CellGrid,
+    solid_bins: Bins,
+    domain: (Vec3, Vec3),
+    nl: NeighborLists,
+    slot_of: Vec<u32>,
+    row_of: Vec<u32>,
+}
+
+impl Simulation {
+    /// Build the initial particles of a validated scenario.
+    pub fn new(scenario: Scenario) -> Result<Self, (String, String)> {
+        let built = geometry::build(&scenario)?;
+        let n = &scenario.numerics;
+        let radii = Radii::new(n.l0, n.re_grad, n.re_lap, n.re_nd);
+        let particles = Particles::new(&built.fluid, &built.solid);
+        let grid = CellGrid::new(built.domain_min, built.domain_max, radii.max());
+        let nf = particles.n_fluid();
+        let mut sim = Simulation {
+            liquid: scenario.liquid(),
+            gravity: Vec3::from(n.gravity),
+            time: 0.0,
+            steps: 0,
+            removed: 0,
+            stats: StepStats::default(),
+            number_density: vec![0.0; particles.len()],
+            free_surface: vec![false; particles.len()],
+            forces: Vec::new(),
+            solid_bins: Bins::default(),
+            domain: (built.domain_min, built.domain_max),
+            nl: NeighborLists::default(),
+            slot_of: vec![NO_ROW; particles.len()],
+            row_of: vec![NO_ROW; particles.len()],
+            scenario,
+            radii,
+            grid,
+            particles,
+        };
+        // Solids are static: sort them by cell once, bin them once.
+        let order: Vec<u32> = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len())
+            .sorted()
+            .to_vec();
+        let mut full: Vec<u32> = (0..nf as u32).collect();
+        full.extend_from_slice(&order);
+        sim.particles.permute_all(&full);
+        sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
+        Ok(sim)
+    }
+
+    /// The liquid's kinetic energy Σ ½ m u² [J], m = ρ l0³.
+    pub fn kinetic_energy(&self) -> f64 {
+        let m = self.liquid.density * self.radii.l0.powi(3);
+        let v = &self.particles.vel;
+        0.5 * m * reduce::sum(self.particles.n_fluid(), |i| v[i].norm_squared())
+    }
+
+    /// Largest fluid speed [m/s].
+    pub fn max_speed(&self) -> f64 {
+        let v = &self.particles.vel;
+        reduce::max(self.particles.n_fluid(), |i| v[i].norm()).max(0.0)
+    }
+
+    /// Advance one time step (METHOD §9.1). On divergence the state of the start of the
+    /// step is restored and an error returned.
+    pub fn step(&mut self) -> Result<StepStats, SimError> {
+        let dt = self.scenario.numerics.dt;
+        let nf = self.particles.n_fluid();
+        let saved = (
+            self.particles.pos[..nf].to_vec(),
+            self.particles.vel[..nf].to_vec(),
+            self.particles.press.clone(),
+        );
+        let mut st = StepStats::default();
+
+        // 1. Neighbour search at r^k.
+        let t = Instant::now();
+        self.search_neighbours();
+        st.neighbours_ms = ms(t);
+
+        // 2.–4. Explicit stage.
+        let t = Instant::now();
+        let n_k = self.number_density_now();
+        let acc = self.surface_accelerations();
+        self.predict(&acc, dt);
+        let n_star = self.number_density_now();
+        let dirichlet = self.dirichlet_flags(&n_star);
+        st.explicit_ms = ms(t);
+
+        // 5. PPE at r*.
+        let t = Instant::now();
+        let (a, b, rows) = self.assemble_ppe(&n_k, &dirichlet, dt);
+        st.assembly_ms = ms(t);
+        let t = Instant::now();
+        let mut x: Vec<f64> = rows
+            .iter()
+            .map(|r| self.particles.press[r.particle as usize])
+            .collect();
+        let p = &self.scenario.pressure;
+        let info = pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations);
+        self.store_pressure(&rows, &x);
+        st.solve_ms = ms(t);
+        st.ppe_iterations = info.iterations;
+        st.ppe_residual = info.residual;
+        st.ppe_rows = rows.len();
+        st.ppe_nnz = a.nnz();
+        st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
+
+        // 6. Correction, 8. diagnostics.
+        let t = Instant::now();
+        self.correct(dt);
+        self.record_fields(&n_star, &dirichlet);
+        if let Err(e) = self.check_state(dt) {
+            self.particles.pos[..nf].copy_from_slice(&saved.0);
+            self.particles.vel[..nf].copy_from_slice(&saved.1);
+            self.particles.press = saved.2;
+            return Err(e);
+        }
+        st.removed = self.remove_escaped();
+        self.removed += st.removed;
+        self.time += dt;
+        self.steps += 1;
+        st.correction_ms = ms(t);
+        self.stats = st;
+        if self.particles.n_fluid() == 0 {
+            return Err(SimError::NoFluid(self.steps));
+        }
+        Ok(st)
+    }
+
+    fn cloud(&self) -> Cloud<'_> {
+        Cloud {
+            pos: &self.particles.pos,
+            kind: &self.particles.kind,
+        }
+    }
+
+    /// Step 1: re-sort fluid by cell every `resort_every` steps, bin the fluid, list the
+    /// neighbours of every fluid particle, then of every wall particle within reach of fluid.
+    fn search_neighbours(&mut self) {
+        let nf = self.particles.n_fluid();
+        let every = self.scenario.numerics.resort_every;
+        let mut fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
+        if every > 0 && self.steps.is_multiple_of(every) {
+            let perm = fluid_bins.sorted().to_vec();
+            self.particles.permute_fluid(&perm);
+            fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
+        }
+        let (near2, max2) = (self.radii.near().powi(2), self.radii.max().powi(2));
+        let bins = [&fluid_bins, &self.solid_bins];
+        let q: Vec<u32> = (0..nf as u32).collect();
+        let mut nl = NeighborLists::build(&self.grid, &self.particles.pos, &bins, q, near2, max2);
+        // Walls within reach of fluid get PPE rows and lists; all others stay P = 0.
+        let mut reach = vec![false; self.particles.len()];
+        for q in 0..nf {
+            for &j in nl.all(q) {
+                if self.particles.kind[j as usize] == Kind::Wall {
+                    reach[j as usize] = true;
+                }
+            }
+        }
+        let walls: Vec<u32> = (nf..self.particles.len())
+            .filter(|&j| reach[j])
+            .map(|j| j as u32)
+            .collect();
+        let wl = NeighborLists::build(&self.grid, &self.particles.pos, &bins, walls, near2, max2);
+        nl.append(wl);
+        self.slot_of.clear();
+        self.slot_of.resize(self.particles.len(), NO_ROW);
+        for (s, &i) in nl.query.iter().enumerate() {
+            self.slot_of[i as usize] = s as u32;
+        }
+        self.nl = nl;
+    }
+
+    /// Number density (L1) of every listed particle at the current positions (all kinds).
+    fn number_density_now(&self) -> Vec<f64> {
+        let (nl, pos, lc) = (&self.nl, &self.particles.pos, &self.radii.nd);
+        (0..nl.len())
+            .into_par_iter()
+            .map(|s| ko::number_density(nl.query[s] as usize, nl.near(s), pos, lc))
+            .collect()
+    }
+
+    /// Step 2: surface-tension stage (explicit, at r^k); accelerations per fluid particle.
+    fn surface_accelerations(&self) -> Vec<Vec3> {
+        let mut acc = vec![Vec3::zeros(); self.particles.n_fluid()];
+        let ctx = SurfaceContext {
+            cloud: self.cloud(),
+            vel: &self.particles.vel,
+            nl: &self.nl,
+            radii: &self.radii,
+            n_fluid: self.particles.n_fluid(),
+            rho: self.liquid.density,
+        };
+        for f in &self.forces {
+            f.accumulate(&ctx, &mut acc);
+        }
+        acc
+    }
+
+    /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`.
+    fn predict(&mut self, acc: &[Vec3], dt: f64) {
+        let nf = self.particles.n_fluid();
+        let nu = self.liquid.viscosity / self.liquid.density;
+        let (c, nl, lap, g) = (self.cloud(), &self.nl, &self.radii.lap, self.gravity);
+        let vel = &self.particles.vel;
+        let u_star: Vec<Vec3> = (0..nf)
+            .into_par_iter()
+            .map(|i| {
+                vel[i] + (ko::laplacian_vec(i, nl.all(i), &c, vel, lap) * nu + g + acc[i]) * dt
+            })
+            .collect();
+        let p = &mut self.particles;
+        p.vel[..nf].copy_from_slice(&u_star);
+        for (x, u) in p.pos[..nf].iter_mut().zip(&u_star) {
+            *x += u * dt;
+        }
+    }
+
+    /// Step 4: Dirichlet flags (I3) of every listed particle at r*.
+    fn dirichlet_flags(&self, n_star: &[f64]) -> Vec<bool> {
+        let pp = &self.scenario.pressure;
+        let test = DirichletTest {
+            beta: pp.beta,
+            marrone: pp.marrone,
+            h: pp.marrone_h * self.radii.l0,
+        };
+        let (c, nl, r) = (self.cloud(), &self.nl, &self.radii);
+        (0..nl.len())
+            .into_par_iter()
+            .map(|s| {
+                test.is_dirichlet(
+                    nl.query[s] as usize,
+                    n_star[s],
+                    nl.near(s),
+                    &c,
+                    &r.nd,
+                    &r.grad,
+                )
+            })
+            .collect()
+    }
+
+    /// Step 5a: rows (non-Dirichlet listed particles), source terms and the matrix.
+    fn assemble_ppe(
+        &mut self,
+        n_k: &[f64],
+        dirichlet: &[bool],
+        dt: f64,
+    ) -> (crate::pressure::csr::Csr, Vec<f64>, Vec<Row>) {
+        let mut row_of = std::mem::take(&mut self.row_of);
+        let (c, nl, r) = (self.cloud(), &self.nl, &self.radii);
+        let vel = &self.particles.vel;
+        let rows: Vec<Row> = (0..nl.len())
+            .into_par_iter()
+            .filter(|&s| !dirichlet[s])
+            .map(|s| {
+                let i = nl.query[s] as usize;
+                Row {
+                    particle: i as u32,
+                    div_u: ko::divergence(i, nl.near(s), &c, vel, &r.grad),
+                    n_k: n_k[s],
+                }
+            })
+            .collect();
+        row_of.clear();
+        row_of.resize(self.particles.len(), NO_ROW);
+        for (k, row) in rows.iter().enumerate() {
+            row_of[row.particle as usize] = k as u32;
+        }
+        let pp = &self.scenario.pressure;
+        let src = Source {
+            rho: self.liquid.density,
+            dt,
+            alpha: pp.compressibility,
+            gamma: pp.gamma_tm,
+            n0: r.nd.n0,
+        };
+        let slot_of = &self.slot_of;
+        let (a, b) = tm::assemble(
+            &rows,
+            |k| nl.all(slot_of[rows[k].particle as usize] as usize),
+            &row_of,
+            &c,
+            &r.lap,
+            &src,
+        );
+        self.row_of = row_of;
+        (a, b, rows)
+    }
+
+    /// Step 5b: write the solution (clipped at 0 if asked); every other particle gets P = 0.
+    fn store_pressure(&mut self, rows: &[Row], x: &[f64]) {
+        let clip = self.scenario.pressure.clip_negative;
+        let press = &mut self.particles.press;
+        press.iter_mut().for_each(|p| *p = 0.0);
+        for (row, &v) in rows.iter().zip(x) {
+            press[row.particle as usize] = if clip { v.max(0.0) } else { v };
+        }
+    }
+
+    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (I2), `r^{k+1} = r* + dt (u^{k+1} − u*)`.
+    fn correct(&mut self, dt: f64) {
+        let nf = self.particles.n_fluid();
+        let pp = &self.scenario.pressure;
+        let r = &self.radii;
+        let rep = Repulsion {
+            eps_neg: pp.monaghan_eps_neg,
+            eps_pos: pp.monaghan_eps_pos,
+            power: pp.monaghan_power,
+            w_l0: weight(r.l0, r.grad.re),
+            re: r.grad.re,
+        };
+        let (c, nl, press) = (self.cloud(), &self.nl, &self.particles.press);
+        let rho = self.liquid.density;
+        let du: Vec<Vec3> = (0..nf)
+            .into_par_iter()
+            .map(|i| {
+                iribe_nakaza2010::pressure_gradient(i, nl.near(i), &c, press, &r.grad, &rep)
+                    * (-dt / rho)
+            })
+            .collect();
+        let p = &mut self.particles;
+        for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(&du) {
+            *v += d;
+            *x += d * dt;
+        }
+    }
+
+    fn record_fields(&mut self, n_star: &[f64], dirichlet: &[bool]) {
+        let n = self.particles.len();
+        self.number_density.clear();
+        self.number_density.resize(n, 0.0);
+        self.free_surface.clear();
+        self.free_surface.resize(n, false);
+        let n0 = self.radii.nd.n0;
+        for (s, &i) in self.nl.query.iter().enumerate() {
+            self.number_density[i as usize] = n_star[s] / n0;
+            self.free_surface[i as usize] = dirichlet[s];
+        }
+    }
+
+    /// Step 8: NaN or a speed above `blowup_courant · l0/dt` is a divergence.
+    fn check_state(&self, dt: f64) -> Result<(), SimError> {
+        let p = &self.particles;
+        let limit = self.scenario.numerics.blowup_courant * self.radii.l0 / dt;
+        let bad = (0..p.n_fluid()).into_par_iter().find_first(|&i| {
+            let (u, x) = (p.vel[i], p.pos[i]);
+            u.norm().is_nan()
+                || u.norm() > limit
+                || !x.iter().all(|c| c.is_finite())
+                || !p.press[i].is_finite()
+        });
+        match bad {
+            None => Ok(()),
+            Some(i) => {
+                let u = p.vel[i].norm();
+                let reason = if u.is_finite()
+                    && p.pos[i].iter().all(|c| c.is_finite())
+                    && p.press[i].is_finite()
+                {
+                    format!(
+                        "moves at {u:.3e} m/s, above the blow-up limit {limit:.3e} m/s (Courant {:.2})",
+                        u * dt / self.radii.l0
+                    )
+                } else {
+                    "has a non-finite position, velocity or pressure (NaN)".to_string()
+                };
+                Err(SimError::Diverged {
+                    step: self.steps + 1,
+                    time: self.time,
+                    particle: p.id[i],
+                    reason,
+                })
+            }
+        }
+    }
+
+    /// Remove fluid particles outside the domain; returns how many.
+    fn remove_escaped(&mut self) -> usize {
+        let (lo, hi) = self.domain;
+        let p = &self.particles;
+        let out: Vec<bool> = (0..p.n_fluid())
+            .map(|i| {
+                (0..3).any(|a| !(p.pos[i][a] >= lo[a] && p.pos[i][a] <= hi[a]))
+                    || self.grid.cell_of(&p.pos[i]).is_none()
+            })
+            .collect();
+        if !out.iter().any(|&o| o) {
+            return 0;
+        }
+        let keep: Vec<bool> = (0..self.particles.len())
+            .map(|i| i >= out.len() || !out[i])
+            .collect();
+        let removed = self.particles.remove_fluid(&out);
+        let (nf, n) = (self.particles.n_fluid(), self.particles.len());
+        self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
+        let filt = |v: &mut Vec<f64>| {
+            let mut k = keep.iter();
+            v.retain(|_| *k.next().unwrap_or(&true));
+        };
+        filt(&mut self.number_density);
+        let mut k = keep.iter();
+        self.free_surface.retain(|_| *k.next().unwrap_or(&true));
+        removed
+    }
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
