@@ -1,1 +1,67 @@
-fn main() {}
+//! Criterion benchmarks: neighbour search and a full time step on (a) the 3-D dam break at
+//! about 50,000 fluid particles and (b) `droplet-paper` (2,222 fluid + 40,000 wall/dummy).
+//! After each group the mean split of a step (neighbours / explicit / PPE assembly / PPE
+//! solve / correction) and the PCG iterations are printed.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use nureru::scenario::builtin;
+use nureru::step::{Simulation, StepStats};
+use std::time::Duration;
+
+fn case(name: &str, overrides: &[&str]) -> Simulation {
+    let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let sc = builtin::load(name, &o).expect("scenario");
+    let mut sim = Simulation::new(sc).expect("geometry");
+    // A few steps so that the pressure field (warm start) is developed.
+    for _ in 0..5 {
+        sim.step().expect("stable warm-up");
+    }
+    sim
+}
+
+fn report(label: &str, stats: &[StepStats]) {
+    let n = stats.len().max(1) as f64;
+    let mean = |f: fn(&StepStats) -> f64| stats.iter().map(f).sum::<f64>() / n;
+    println!(
+        "{label}: neighbours {:.2} ms, explicit {:.2} ms, assembly {:.2} ms, solve {:.2} ms ({:.1} iterations, {:.0} rows, {:.0} nnz), correction {:.2} ms",
+        mean(|s| s.neighbours_ms),
+        mean(|s| s.explicit_ms),
+        mean(|s| s.assembly_ms),
+        mean(|s| s.solve_ms),
+        mean(|s| s.ppe_iterations as f64),
+        mean(|s| s.ppe_rows as f64),
+        mean(|s| s.ppe_nnz as f64),
+        mean(|s| s.correction_ms),
+    );
+}
+
+fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
+    let mut sim = case(name, overrides);
+    println!(
+        "{label}: {} fluid, {} particles in all",
+        sim.particles.n_fluid(),
+        sim.particles.len()
+    );
+    let mut g = c.benchmark_group(label);
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.bench_function("neighbours", |b| b.iter(|| sim.search_neighbours()));
+    let mut stats = Vec::new();
+    g.bench_function("step", |b| {
+        b.iter(|| stats.push(sim.step().expect("stable")))
+    });
+    g.finish();
+    report(label, &stats);
+}
+
+fn benches(c: &mut Criterion) {
+    bench_case(c, "droplet-paper", "droplet-paper", &[]);
+    bench_case(
+        c,
+        "dam-break-50k",
+        "dam-break",
+        &["numerics.l0=1.05e-3", "numerics.dt=5e-5"],
+    );
+}
+
+criterion_group!(step, benches);
+criterion_main!(step);

@@ -235,9 +235,9 @@ impl Simulation {
         }
     }
 
-    /// Step 1: re-sort fluid by cell every `resort_every` steps, bin the fluid, list the
+    /// Step 1 (public for benchmarks): re-sort fluid by cell every `resort_every` steps, bin the fluid, list the
     /// neighbours of every fluid particle, then of every wall particle within reach of fluid.
-    fn search_neighbours(&mut self) {
+    pub fn search_neighbours(&mut self) {
         let nf = self.particles.n_fluid();
         let every = self.scenario.numerics.resort_every;
         let mut fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
@@ -414,11 +414,19 @@ impl Simulation {
         };
         let (c, nl, press) = (self.cloud(), &self.nl, &self.particles.press);
         let rho = self.liquid.density;
+        let corrected = pp.corrected_gradient;
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
-                iribe_nakaza2010::pressure_gradient(i, nl.near(i), &c, press, &r.grad, &rep)
-                    * (-dt / rho)
+                iribe_nakaza2010::pressure_gradient(
+                    i,
+                    nl.near(i),
+                    &c,
+                    press,
+                    &r.grad,
+                    &rep,
+                    corrected,
+                ) * (-dt / rho)
             })
             .collect();
         let p = &mut self.particles;

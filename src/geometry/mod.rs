@@ -3,7 +3,9 @@
 //! Fluid shapes (box, sphere, hemisphere, cap) select lattice points; solids (plate, tank) put
 //! `wall_layers` wall layers next to the fluid space and `dummy_layers` dummy layers behind
 //! them (METHOD §4.6), optionally rotated as a rigid body. Overlapping fluid shapes merge;
-//! fluid touching a solid closer than l0/2 is an error.
+//! fluid overlapping a solid is an error: each particle stands for a cube of side l0, and a
+//! fluid particle overlaps a solid particle when their max-norm (Chebyshev) distance,
+//! measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is fine).
 
 use crate::particles::{Kind, Vec3};
 use crate::scenario::{Geometry, Rotation, Scenario};
@@ -175,13 +177,29 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
     }
 }
 
-fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
+/// The rigid rotation of a solid shape.
+fn rotation_of(r: &Rotation) -> Rotation3<f64> {
     let axis = Unit::new_normalize(v3(&r.axis));
-    let rot = Rotation3::from_axis_angle(&axis, r.angle_deg.to_radians());
+    Rotation3::from_axis_angle(&axis, r.angle_deg.to_radians())
+}
+
+fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
+    let rot = rotation_of(r);
     let pivot = v3(&r.pivot);
     for (p, _) in points.iter_mut() {
         *p = pivot + rot * (*p - pivot);
     }
+}
+
+/// Fraction of l0 below which the max-norm distance of a fluid and a solid particle counts as
+/// an overlap (just below 1, so that the exact l0 gap of lattice-aligned solids is accepted).
+const OVERLAP: f64 = 1.0 - 1e-6;
+
+/// Max-norm distance from solid particle `s` to point `p`, in the solid's unrotated frame.
+fn chebyshev(p: &Vec3, s: &Vec3, rot: Option<&Rotation3<f64>>) -> f64 {
+    let d = p - s;
+    let d = rot.map_or(d, |r| r.inverse_transform_vector(&d));
+    d.amax()
 }
 
 /// Build all particles of a scenario. Errors are (dotted key, message).
@@ -191,6 +209,8 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let mut seen: HashSet<Key> = HashSet::new();
     let mut solid: Vec<(Vec3, Kind, usize)> = Vec::new();
     let mut solid_at: HashMap<Key, usize> = HashMap::new();
+    // Rotation of each geometry entry (None: unrotated or fluid).
+    let mut rotation: Vec<Option<Rotation3<f64>>> = vec![None; sc.geometry.len()];
     for (gi, g) in sc.geometry.iter().enumerate() {
         if let Some(keys) = fluid_points(g, l0) {
             if keys.is_empty() {
@@ -207,6 +227,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
         } else if let Some((mut pts, rot)) = solid_points(g, l0) {
             if let Some(r) = rot {
                 rotate(&mut pts, r);
+                rotation[gi] = Some(rotation_of(r));
                 solid.extend(pts.into_iter().map(|(p, k)| (p, k, gi)));
             } else {
                 for (p, kind) in pts {
@@ -232,24 +253,30 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
             "the scenario has no fluid: add a box, sphere, hemisphere or cap".into(),
         ));
     }
-    // Fluid closer than l0/2 to any solid particle overlaps the solid.
+    // Fluid overlaps a solid when its cube meets a solid particle's cube: max-norm distance
+    // below l0 in the solid's frame. Such a pair is closer than √3 l0 in any frame, so a
+    // bucket grid of cell 2 l0 finds it among the 27 cells around the fluid particle.
+    let cell = 2.0 * l0;
+    let bucket = |p: &Vec3| [0, 1, 2].map(|a| (p[a] / cell).floor() as i64);
     let mut near: HashMap<Key, Vec<usize>> = HashMap::new();
     for (s, (p, _, _)) in solid.iter().enumerate() {
-        near.entry(key_of(p, l0)).or_default().push(s);
+        near.entry(bucket(p)).or_default().push(s);
     }
     for (k, gi) in &fluid_keys {
         let p = at(*k, l0);
+        let b = bucket(&p);
         for dk in -1..=1 {
             for dj in -1..=1 {
                 for di in -1..=1 {
-                    let nk = [k[0] + di, k[1] + dj, k[2] + dk];
-                    for &s in near.get(&nk).map(|v| v.as_slice()).unwrap_or(&[]) {
-                        if (solid[s].0 - p).norm() < 0.5 * l0 {
+                    let nb = [b[0] + di, b[1] + dj, b[2] + dk];
+                    for &s in near.get(&nb).map(|v| v.as_slice()).unwrap_or(&[]) {
+                        let (sp, _, sg) = &solid[s];
+                        if chebyshev(&p, sp, rotation[*sg].as_ref()) < OVERLAP * l0 {
                             return Err((
                                 format!("geometry[{gi}]"),
                                 format!(
-                                    "fluid overlaps the solid of geometry[{}] at ({:.6}, {:.6}, {:.6}) m",
-                                    solid[s].2, p.x, p.y, p.z
+                                    "fluid overlaps the solid of geometry[{sg}] at ({:.6}, {:.6}, {:.6}) m",
+                                    p.x, p.y, p.z
                                 ),
                             ));
                         }

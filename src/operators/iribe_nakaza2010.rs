@@ -36,7 +36,7 @@ pub fn gradient(i: usize, nbrs: &[u32], c: &Cloud, f: &[f64], lc: &LatticeConsta
     minv * raw_sum(i, nbrs, c, lc, |j, _| f[j] - f[i])
 }
 
-/// Pressure gradient with repulsion, eq. (I2):
+/// Pressure gradient with repulsion, eq. (I2) (with `corrected = false`: eq. (L2) + repulsion):
 /// `M_i^{-1} (d/n0) Σ [(P_j − P_i) + R_ij f_ij^n] r_ij / r_ij² w(r_ij)`.
 pub fn pressure_gradient(
     i: usize,
@@ -45,8 +45,13 @@ pub fn pressure_gradient(
     p: &[f64],
     lc: &LatticeConstants,
     rep: &Repulsion,
+    corrected: bool,
 ) -> Vec3 {
-    let minv = corrective_inverse(i, nbrs, c, lc);
+    let minv = if corrected {
+        corrective_inverse(i, nbrs, c, lc)
+    } else {
+        Matrix3::identity()
+    };
     minv * raw_sum(i, nbrs, c, lc, |j, r| p[j] - p[i] + rep.term(p[i], p[j], r))
 }
 

@@ -6,14 +6,15 @@ use toml::de::{DeTable, DeValue};
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
     /// Syntax error, unknown key or wrong type (from the TOML parser).
-    #[error("{origin}:{line}: {key}{message}")]
+    #[error("{origin}:{line}: {}{message}", key_prefix(.key.as_deref(), .message))]
     Parse {
         /// File or scenario name.
         origin: String,
         /// 1-based line.
         line: usize,
-        /// `key `name`: ` prefix when the key could be identified, else empty.
-        key: String,
+        /// Dotted key path (e.g. `numerics.l0`, `geometry[1].count`, or the table of a
+        /// missing key), when it could be identified.
+        key: Option<String>,
         /// Parser message.
         message: String,
     },
@@ -55,11 +56,7 @@ impl ScenarioError {
     pub fn key(&self) -> Option<&str> {
         match self {
             ScenarioError::Invalid { key, .. } => Some(key),
-            ScenarioError::Parse { key, .. } if !key.is_empty() => Some(
-                key.trim_start_matches("key `")
-                    .trim_end_matches(": ")
-                    .trim_end_matches('`'),
-            ),
+            ScenarioError::Parse { key, .. } => key.as_deref(),
             _ => None,
         }
     }
@@ -72,24 +69,56 @@ impl ScenarioError {
     }
 }
 
+/// The `key `x`: ` / `in `x`: ` decoration of a parse error (empty without a key): a
+/// missing field is reported *in* its table, anything else *at* its key.
+fn key_prefix(key: Option<&str>, message: &str) -> String {
+    match key {
+        None => String::new(),
+        Some(k) if message.contains("missing field") && !message.contains("unknown field") => {
+            format!("in `{k}`: ")
+        }
+        Some(k) => format!("key `{k}`: "),
+    }
+}
+
 /// 1-based line of a byte offset.
 fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
-/// Dotted key at a line: the last `[table]` header above it plus the key left of `=`.
+/// The name of a `[table]` or `[[array]]` header line, None for any other line (including
+/// lines of a multi-line array such as `  [1, 2],`).
+fn header_name(line: &str) -> Option<String> {
+    let mut t = line.trim();
+    if !t.contains(['"', '\'']) {
+        t = t.split('#').next().unwrap_or("").trim();
+    }
+    let inner = t.strip_prefix('[')?.strip_suffix(']')?;
+    let inner = inner
+        .strip_prefix('[')
+        .and_then(|i| i.strip_suffix(']'))
+        .unwrap_or(inner)
+        .trim();
+    let key_like = inner
+        .chars()
+        .all(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | '.' | ' ' | '"' | '\''));
+    (!inner.is_empty() && key_like && inner.parse::<f64>().is_err()).then(|| inner.to_string())
+}
+
+/// Dotted key at a line: the line's own name if it is a `[table]` header, else the last
+/// `[table]` header above it plus the key left of `=`.
 fn key_at_line(text: &str, line: usize) -> Option<String> {
     let lines: Vec<&str> = text.lines().collect();
     let this = lines.get(line.checked_sub(1)?)?;
-    let local = this.split('=').next()?.trim();
-    let mut table = String::new();
-    for l in lines[..line - 1].iter().rev() {
-        let t = l.trim();
-        if t.starts_with('[') {
-            table = t.trim_matches(|c| c == '[' || c == ']').trim().to_string();
-            break;
-        }
+    if let Some(own) = header_name(this) {
+        return Some(own);
     }
+    let local = this.split('=').next()?.trim();
+    let table = lines[..line - 1]
+        .iter()
+        .rev()
+        .find_map(|l| header_name(l))
+        .unwrap_or_default();
     if this.contains('=') && !local.is_empty() && !local.starts_with('[') {
         Some(if table.is_empty() {
             local.to_string()
@@ -103,25 +132,129 @@ fn key_at_line(text: &str, line: usize) -> Option<String> {
     }
 }
 
+/// Smallest byte range holding a value and everything inside it (keys and values of its
+/// tables, elements of its arrays). An array of tables' own span is only its first header.
+fn extent(v: &toml::Spanned<DeValue<'_>>) -> std::ops::Range<usize> {
+    let join = |a: std::ops::Range<usize>, b: std::ops::Range<usize>| {
+        a.start.min(b.start)..a.end.max(b.end)
+    };
+    let mut r = v.span();
+    match v.get_ref() {
+        DeValue::Table(t) => {
+            for (k, x) in t.iter() {
+                r = join(r, k.span());
+                r = join(r, extent(x));
+            }
+        }
+        DeValue::Array(a) => {
+            for x in a.iter() {
+                r = join(r, extent(x));
+            }
+        }
+        _ => {}
+    }
+    r
+}
+
+/// Does byte `offset` of `text` lie on or inside the top-level `geometry` array?
+fn in_geometry(text: &str, offset: usize) -> bool {
+    let Ok(doc) = DeTable::parse(text) else {
+        return false;
+    };
+    DeValue::Table(doc.into_inner())
+        .get("geometry")
+        .is_some_and(|g| extent(g).contains(&offset))
+}
+
+/// The message of deserializing one `[[geometry]]` element on its own (None if it is valid).
+fn geometry_error(v: &toml::Value) -> Option<String> {
+    v.clone()
+        .try_into::<crate::scenario::Geometry>()
+        .err()
+        .map(|e| e.message().trim().to_string())
+}
+
+/// Path (below the element) of the key that makes geometry element `el` fail with
+/// `message`, descending into tables: the key whose removal removes or changes the error.
+/// Serde reports wrong types and unknown keys while it reads the entries, before it looks
+/// for missing ones, so removing the faulty key turns its error into another one (often
+/// "missing field" for that key) while removing any other key leaves it as it is. For a
+/// missing field, removing another required key only reports *that* key missing first, so
+/// such a change does not count. The `type` tag is tried last, since without it every
+/// element fails. An empty path means the element as a whole (e.g. a missing field).
+fn geometry_culprit(el: &toml::Value, message: &str) -> Vec<String> {
+    fn table_at<'a>(v: &'a mut toml::Value, path: &[String]) -> Option<&'a mut toml::Table> {
+        path.iter()
+            .try_fold(v, |v, k| v.as_table_mut()?.get_mut(k))?
+            .as_table_mut()
+    }
+    let missing = message.starts_with("missing field");
+    let explains = |k: &str, trial: Option<String>| match trial {
+        None => true,
+        Some(m) => m != message && !(missing && m == format!("missing field `{k}`")),
+    };
+    let mut path: Vec<String> = Vec::new();
+    loop {
+        let mut probe = el.clone();
+        let Some(table) = table_at(&mut probe, &path) else {
+            break;
+        };
+        let mut keys: Vec<String> = table.keys().cloned().collect();
+        if path.is_empty() {
+            keys.sort_by_key(|k| k == "type");
+        }
+        let found = keys.into_iter().find(|k| {
+            let mut trial = el.clone();
+            if let Some(t) = table_at(&mut trial, &path) {
+                t.remove(k);
+            }
+            explains(k, geometry_error(&trial))
+        });
+        match found {
+            Some(k) => path.push(k),
+            None => break,
+        }
+    }
+    path
+}
+
+/// Dotted key (`geometry[i]` or `geometry[i].field...`) of the first `[[geometry]]` element
+/// that does not deserialize on its own. The parser cannot point inside the elements of the
+/// internally tagged [`crate::scenario::Geometry`] enum, so each is tried separately.
+fn geometry_key(text: &str) -> Option<String> {
+    let doc: toml::Table = toml::from_str(text).ok()?;
+    let items = doc.get("geometry")?.as_array()?;
+    items.iter().enumerate().find_map(|(i, el)| {
+        let message = geometry_error(el)?;
+        let mut key = format!("geometry[{i}]");
+        for k in geometry_culprit(el, &message) {
+            key.push('.');
+            key.push_str(&k);
+        }
+        Some(key)
+    })
+}
+
 /// Turn a TOML parser error into one that names line and key.
 pub fn from_toml(e: toml::de::Error, text: &str, origin: &str) -> ScenarioError {
-    let line = e.span().map(|s| line_of(text, s.start)).unwrap_or(1);
     let message = e.message().trim().to_string();
-    let key = if message.contains("unknown field") || message.contains("missing field") {
-        match key_at_line(text, line) {
-            Some(k) if message.contains("unknown field") => format!("key `{k}`: "),
-            Some(k) => format!("in `{k}`: "),
-            None => String::new(),
-        }
-    } else {
-        key_at_line(text, line)
-            .map(|k| format!("key `{k}`: "))
-            .unwrap_or_default()
-    };
+    let start = e.span().map(|s| s.start);
+    if let Some(key) = start
+        .filter(|&s| in_geometry(text, s))
+        .and_then(|_| geometry_key(text))
+    {
+        return ScenarioError::Parse {
+            origin: origin.to_string(),
+            line: line_of_key(text, &key),
+            key: Some(key),
+            message,
+        };
+    }
+    let line = start.map(|s| line_of(text, s)).unwrap_or(1);
     ScenarioError::Parse {
         origin: origin.to_string(),
         line,
-        key,
+        key: key_at_line(text, line),
         message,
     }
 }

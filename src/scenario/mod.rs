@@ -116,6 +116,9 @@ pub struct PressureParams {
     pub monaghan_eps_pos: f64,
     /// Monaghan exponent n (I2: 4).
     pub monaghan_power: i32,
+    /// Use the Iribe–Nakaza corrective matrix M^{-1} in the pressure gradient (L6);
+    /// false gives the plain Koshizuka–Oka gradient (L2).
+    pub corrected_gradient: bool,
 }
 
 /// `[fluid]`.
@@ -313,6 +316,7 @@ impl Default for PressureParams {
             monaghan_eps_neg: 0.2,
             monaghan_eps_pos: 0.01,
             monaghan_power: 4,
+            corrected_gradient: true,
         }
     }
 }

@@ -1,0 +1,146 @@
+//! Still fluid, determinism across thread counts, and divergence handling (issue 2).
+
+use nureru::run::{self, RunOptions};
+use nureru::scenario::Scenario;
+use nureru::step::Simulation;
+
+/// A 10 x 10 x 10 water box in an open tank; `gravity` and `dt` set by the caller.
+fn tank_scenario(gravity: f64, dt: f64, steps: u64) -> Scenario {
+    let text = format!(
+        r#"
+name = "test-tank"
+[numerics]
+l0 = 1.0e-3
+dt = {dt:e}
+steps = {steps}
+gravity = [0.0, 0.0, {gravity:e}]
+[fluid]
+material = "water"
+[[geometry]]
+type = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.009, 0.009, 0.009]
+[[geometry]]
+type = "tank"
+min = [0.0, 0.0, 0.0]
+max = [0.009, 0.009, 0.014]
+"#
+    );
+    Scenario::from_toml(&text, "test-tank").expect("valid scenario")
+}
+
+#[test]
+fn still_box_without_gravity_stays_still() {
+    let sc = tank_scenario(0.0, 1e-4, 200);
+    let mut sim = Simulation::new(sc).expect("geometry");
+    let nf = sim.particles.n_fluid();
+    let interior_mean = |sim: &Simulation| {
+        let v: Vec<f64> = (0..sim.particles.n_fluid())
+            .filter(|&i| !sim.free_surface[i])
+            .map(|i| sim.number_density[i])
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    sim.step().expect("step");
+    let n_first = interior_mean(&sim);
+    for _ in 1..200 {
+        sim.step().expect("step");
+    }
+    let umax = sim.max_speed();
+    let n_last = interior_mean(&sim);
+    println!("max |u| = {umax:e} m/s, interior n/n0 {n_first} -> {n_last}");
+    assert!(umax < 1e-6, "max |u| = {umax} m/s");
+    assert_eq!(sim.particles.n_fluid(), nf);
+    assert!((n_last / n_first - 1.0).abs() < 0.01);
+    assert!((n_first - 1.0).abs() < 0.01, "interior n/n0 = {n_first}");
+}
+
+/// Positions and pressures (by persistent id) after `steps` steps on a pool of `threads`.
+fn state_after(threads: usize, steps: u64) -> Vec<(u32, [u64; 4])> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("pool");
+    pool.install(|| {
+        let mut sim = Simulation::new(tank_scenario(-9.81, 1e-4, steps)).expect("geometry");
+        for _ in 0..steps {
+            sim.step().expect("step");
+        }
+        let p = &sim.particles;
+        let mut out: Vec<(u32, [u64; 4])> = (0..p.n_fluid())
+            .map(|i| {
+                let x = p.pos[i];
+                (
+                    p.id[i],
+                    [
+                        x.x.to_bits(),
+                        x.y.to_bits(),
+                        x.z.to_bits(),
+                        p.press[i].to_bits(),
+                    ],
+                )
+            })
+            .collect();
+        out.sort();
+        out
+    })
+}
+
+#[test]
+fn bit_identical_for_one_and_two_threads() {
+    let a = state_after(1, 60);
+    let b = state_after(2, 60);
+    assert_eq!(a.len(), b.len());
+    let differing = a.iter().zip(&b).filter(|(x, y)| x != y).count();
+    assert_eq!(
+        differing, 0,
+        "{differing} particles differ between 1 and 2 threads"
+    );
+    // The run did something: pressures are not all zero.
+    assert!(a.iter().any(|(_, s)| f64::from_bits(s[3]) > 1.0));
+}
+
+#[test]
+fn diverging_run_reports_and_keeps_last_good_frame() {
+    // dt 50x too large for the falling column: velocities pass l0/dt within a few steps.
+    let sc = tank_scenario(-9.81, 5e-3, 400);
+    let dir = std::env::temp_dir().join(format!("nureru-diverge-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let opts = RunOptions {
+        out: Some(dir.clone()),
+        runs_dir: std::env::temp_dir(),
+        force: true,
+        allow_unstable_dt: true,
+        quiet: true,
+        ..Default::default()
+    };
+    // Without the override the dt is refused, naming the Courant limit.
+    let refused = run::run(
+        sc.clone(),
+        &RunOptions {
+            allow_unstable_dt: false,
+            ..opts.clone()
+        },
+    );
+    let msg = refused.expect_err("unstable dt refused").to_string();
+    assert!(msg.contains("Courant"), "{msg}");
+    let out = run::run(sc, &opts).expect("run starts");
+    assert_eq!(out.summary.status, "diverged");
+    assert!(!out.ok());
+    assert!(out.summary.steps < 400);
+    let m = out.summary.message.clone().unwrap_or_default();
+    assert!(m.contains("step") && m.contains("particle id"), "{m}");
+    let summary = std::fs::read_to_string(dir.join("summary.json")).expect("summary");
+    assert!(summary.contains("\"status\": \"diverged\""));
+    // The last frame holds the last good (finite) state.
+    let mut frames: Vec<_> = std::fs::read_dir(dir.join("frames"))
+        .expect("frames")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.to_string_lossy().contains("fluid_"))
+        .collect();
+    frames.sort();
+    let last = nureru::io::vtu::read_vtu(frames.last().expect("a frame")).expect("readable");
+    assert_eq!(last.points.len(), 1000);
+    assert!(last.points.iter().flatten().all(|c| c.is_finite()));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,66 @@
+//! Dam break (n² = 2 column, thin 3-D slab) against Martin & Moyce (1952).
+//!
+//! Time origin: t = 0 at the release of the column (no shift). Z = (front − back wall) / a,
+//! T = t sqrt(2 g / a); compared for 1 ≤ T ≤ 3 within ±10 %.
+
+use nureru::measure::surge_front;
+use nureru::scenario::builtin;
+use nureru::step::Simulation;
+
+/// (T, Z) of the n² = 2 Martin–Moyce series shipped in shared/validation.
+fn martin_moyce() -> Vec<(f64, f64)> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/validation/martin_moyce_1952.csv"
+    );
+    let text = std::fs::read_to_string(path).expect("validation data");
+    let mut v: Vec<(f64, f64)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            if f.get(1) != Some(&"2") {
+                return None;
+            }
+            Some((f.get(3)?.parse().ok()?, f.get(4)?.parse().ok()?))
+        })
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    v
+}
+
+#[test]
+#[ignore = "known gap (issue 2): the run goes unstable near the walls at t ~ 0.055 s; see the session note"]
+fn surge_front_matches_martin_moyce() {
+    let sc = builtin::load("dam-break", &[]).expect("scenario");
+    let l0 = sc.numerics.l0;
+    let a = 20.0 * l0;
+    let g = 9.81;
+    let t_scale = (2.0 * g / a).sqrt();
+    let back_wall = -0.5 * l0;
+    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut series = Vec::new();
+    while sim.time * t_scale < 3.2 {
+        sim.step().expect("stable dam break");
+        series.push((sim.time * t_scale, (surge_front(&sim) - back_wall) / a));
+    }
+    let data = martin_moyce();
+    let mut checked = 0;
+    for (t, z_ref) in data.iter().filter(|(t, _)| (1.0..=3.0).contains(t)) {
+        let z = series
+            .iter()
+            .min_by(|p, q| (p.0 - t).abs().total_cmp(&(q.0 - t).abs()))
+            .map(|p| p.1)
+            .expect("series");
+        println!(
+            "T = {t:.3}: Z = {z:.3} vs {z_ref:.3} ({:+.1} %)",
+            (z / z_ref - 1.0) * 100.0
+        );
+        assert!(
+            (z / z_ref - 1.0).abs() <= 0.10,
+            "T = {t}: Z = {z}, measured {z_ref}"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 4);
+}

@@ -1,0 +1,336 @@
+//! Initial particles built from scenarios (METHOD §10.1, §4.6): the paper's droplet set-up
+//! (2,222 liquid, 10,000 wall + 30,000 dummy), box counts with inclusive particle-centre
+//! extents, and tanks whose wall layer lies exactly one spacing from the fluid.
+
+use nureru::particles::{Kind, Vec3};
+use nureru::scenario::{Scenario, builtin};
+use nureru::step::Simulation;
+use std::collections::{HashMap, HashSet};
+
+fn build(text: &str) -> Simulation {
+    let sc = Scenario::from_toml(text, "geometry.toml").unwrap_or_else(|e| panic!("{e}"));
+    Simulation::new(sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
+}
+
+fn builtin_sim(name: &str) -> Simulation {
+    let sc = builtin::load(name, &[]).unwrap_or_else(|e| panic!("{e}"));
+    Simulation::new(sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
+}
+
+/// Positions of the particles of one kind.
+fn of_kind(sim: &Simulation, kind: Kind) -> Vec<Vec3> {
+    let p = &sim.particles;
+    (0..p.len())
+        .filter(|&i| p.kind[i] == kind)
+        .map(|i| p.pos[i])
+        .collect()
+}
+
+/// Smallest distance between a point of `a` and a point of `b`, searched with a bucket grid
+/// of cell size `h`; only pairs closer than `h` are guaranteed to be seen, so a result below
+/// `h` is exact (`f64::INFINITY` when no pair is that close).
+fn min_distance(a: &[Vec3], b: &[Vec3], h: f64) -> f64 {
+    let cell = |p: &Vec3| [0, 1, 2].map(|k| (p[k] / h).floor() as i64);
+    let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
+    for (j, p) in b.iter().enumerate() {
+        grid.entry(cell(p)).or_default().push(j);
+    }
+    let mut best = f64::INFINITY;
+    for p in a {
+        let c = cell(p);
+        for dz in -1..=1 {
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    if let Some(v) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
+                        for &j in v {
+                            best = best.min((b[j] - p).norm());
+                        }
+                    }
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Lattice points (i, j, k) with k ≥ 0 and i² + j² + k² < r² (strict) or ≤ r².
+fn hemisphere_count(r: i64, strict: bool) -> usize {
+    let mut n = 0;
+    for k in 0..=r {
+        for j in -r..=r {
+            for i in -r..=r {
+                let s = i * i + j * j + k * k;
+                if (strict && s < r * r) || (!strict && s <= r * r) {
+                    n += 1;
+                }
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn hemisphere_lattice_counts_match_method_10_1() {
+    assert_eq!(hemisphere_count(10, true), 2222);
+    assert_eq!(hemisphere_count(10, false), 2243);
+}
+
+#[test]
+fn droplet_paper_has_the_papers_particle_counts() {
+    let sim = builtin_sim("droplet-paper");
+    let l0 = sim.scenario.numerics.l0;
+    let p = &sim.particles;
+    assert_eq!(p.n_fluid(), 2222, "liquid particles (strict hemisphere)");
+    assert_eq!(p.count(Kind::Fluid), 2222);
+    assert_eq!(p.count(Kind::Wall), 10_000);
+    assert_eq!(p.count(Kind::Dummy), 30_000);
+    assert_eq!(p.len() - p.n_fluid(), 40_000, "wall + dummy");
+    assert!(p.kind[..p.n_fluid()].iter().all(|&k| k == Kind::Fluid));
+
+    // The fluid is exactly the strict hemisphere i² + j² + k² < 100, k ≥ 0.
+    let fluid: HashSet<[i64; 3]> = of_kind(&sim, Kind::Fluid)
+        .iter()
+        .map(|x| {
+            let k = [0, 1, 2].map(|a| (x[a] / l0).round() as i64);
+            for a in 0..3 {
+                assert!(
+                    (x[a] - k[a] as f64 * l0).abs() < 1e-12 * l0,
+                    "{x} off lattice"
+                );
+            }
+            k
+        })
+        .collect();
+    assert_eq!(fluid.len(), 2222, "no duplicate positions");
+    assert!(
+        fluid
+            .iter()
+            .all(|k| k[2] >= 0 && k[0] * k[0] + k[1] * k[1] + k[2] * k[2] < 100)
+    );
+
+    // First liquid layer one spacing above the single wall layer; dummies below it.
+    let walls = of_kind(&sim, Kind::Wall);
+    let dummies = of_kind(&sim, Kind::Dummy);
+    assert!(walls.iter().all(|w| (w.z + l0).abs() < 1e-12 * l0));
+    let zmin_fluid = of_kind(&sim, Kind::Fluid)
+        .iter()
+        .map(|x| x.z)
+        .fold(f64::INFINITY, f64::min);
+    assert!(zmin_fluid.abs() < 1e-12 * l0, "{zmin_fluid}");
+    let fl = of_kind(&sim, Kind::Fluid);
+    let d = min_distance(&fl, &walls, 1.5 * l0);
+    assert!((d - l0).abs() < 1e-12 * l0, "fluid–wall {d:e}");
+    let d = min_distance(&fl, &dummies, 2.5 * l0);
+    assert!((d - 2.0 * l0).abs() < 1e-12 * l0, "fluid–dummy {d:e}");
+    // Dummy layers at z = -2, -3, -4 l0, 10,000 each.
+    for layer in 2..=4 {
+        let n = dummies
+            .iter()
+            .filter(|x| (x.z + layer as f64 * l0).abs() < 1e-9 * l0)
+            .count();
+        assert_eq!(n, 10_000, "dummy layer {layer}");
+    }
+}
+
+const ONE_BOX: &str = r#"name = "box"
+
+[numerics]
+l0 = 1.0e-4
+dt = 1.0e-5
+steps = 1
+
+[fluid]
+material = "water"
+
+[[geometry]]
+type = "box"
+min = [0.0, 0.0, 0.0]
+max = [5.0e-4, 3.0e-4, 2.0e-4]
+"#;
+
+#[test]
+fn box_counts_are_inclusive_particle_centre_extents() {
+    // 6 × 4 × 3: both ends included, even where max / l0 is 2.9999999999999996.
+    let (hi_y, l0): (f64, f64) = (3.0e-4, 1.0e-4);
+    assert!(hi_y / l0 < 3.0, "the test exercises the tolerance");
+    let sim = build(ONE_BOX);
+    assert_eq!(sim.particles.n_fluid(), 72);
+    assert_eq!(sim.particles.len(), 72, "no solid");
+    let fl = of_kind(&sim, Kind::Fluid);
+    let hi = fl.iter().fold(Vec3::repeat(f64::MIN), |m, p| m.sup(p));
+    let lo = fl.iter().fold(Vec3::repeat(f64::MAX), |m, p| m.inf(p));
+    assert!(
+        (hi - Vec3::new(5.0, 3.0, 2.0) * l0).norm() < 1e-12 * l0,
+        "{hi}"
+    );
+    assert!(lo.norm() < 1e-12 * l0, "{lo}");
+
+    // Extents that are not lattice points round inwards: [0.4, 5.6] l0 → 1..5 (5 points).
+    let text = ONE_BOX
+        .replace("min = [0.0, 0.0, 0.0]", "min = [0.4e-4, 0.0, 0.0]")
+        .replace("max = [5.0e-4,", "max = [5.6e-4,");
+    assert_eq!(build(&text).particles.n_fluid(), 5 * 4 * 3);
+
+    // Two overlapping boxes merge: 6×4×3 ∪ (shifted by 3 l0 in x) = 9×4×3.
+    let text = format!(
+        "{ONE_BOX}\n[[geometry]]\ntype = \"box\"\nmin = [3.0e-4, 0.0, 0.0]\nmax = [8.0e-4, 3.0e-4, 2.0e-4]\n"
+    );
+    assert_eq!(build(&text).particles.n_fluid(), 9 * 4 * 3);
+
+    // With a plate 10 × 10 (1 wall + 3 dummy layers) one spacing below.
+    let text = format!(
+        "{ONE_BOX}\n[[geometry]]\ntype = \"plate\"\ncenter = [2.0e-4, 1.0e-4, -1.0e-4]\ncount = [10, 10]\n"
+    );
+    let sim = build(&text);
+    assert_eq!(sim.particles.n_fluid(), 72);
+    assert_eq!(sim.particles.count(Kind::Wall), 100);
+    assert_eq!(sim.particles.count(Kind::Dummy), 300);
+    let d = min_distance(
+        &of_kind(&sim, Kind::Fluid),
+        &of_kind(&sim, Kind::Wall),
+        1.5 * l0,
+    );
+    assert!((d - l0).abs() < 1e-12 * l0, "{d:e}");
+}
+
+#[test]
+fn hemisphere_off_origin_and_sphere_counts() {
+    // Translation by a lattice vector keeps the strict count.
+    let text = ONE_BOX.replace(
+        "type = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [5.0e-4, 3.0e-4, 2.0e-4]",
+        "type = \"hemisphere\"\ncenter = [3.0e-4, -2.0e-4, 5.0e-4]\nradius = 1.0e-3",
+    );
+    assert_eq!(build(&text).particles.n_fluid(), 2222);
+    // Full sphere of radius 10 l0: both halves minus the shared k = 0 disc.
+    let disc = {
+        let mut n = 0;
+        for j in -10i64..=10 {
+            for i in -10i64..=10 {
+                if i * i + j * j < 100 {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    let text = ONE_BOX.replace(
+        "type = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [5.0e-4, 3.0e-4, 2.0e-4]",
+        "type = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3",
+    );
+    assert_eq!(
+        build(&text).particles.n_fluid(),
+        2 * hemisphere_count(10, true) - disc
+    );
+}
+
+/// Counts of solid particles of an open (or closed) tank around inner lattice extents
+/// `n` (points per axis), with `w` wall and `d` dummy layers.
+fn tank_counts(n: [i64; 3], w: i64, d: i64, closed: bool) -> (usize, usize) {
+    // Points within `t` layers outside the inner box, open top: extend below only in z.
+    let shell = |t: i64| {
+        let top = if closed { t } else { 0 };
+        ((n[0] + 2 * t) * (n[1] + 2 * t) * (n[2] + t + top) - n[0] * n[1] * n[2]) as usize
+    };
+    let walls = shell(w);
+    (walls, shell(w + d) - walls)
+}
+
+#[test]
+fn hydrostatic_tank_walls_are_one_spacing_from_the_fluid() {
+    let sim = builtin_sim("hydrostatic");
+    let l0 = sim.scenario.numerics.l0;
+    assert_eq!(sim.particles.n_fluid(), 8000);
+    // Inner space 0..19 × 0..19 × 0..26 (lattice indices), open top, 1 wall + 3 dummy.
+    let (walls, dummies) = tank_counts([20, 20, 27], 1, 3, false);
+    assert_eq!((walls, dummies), (2752, 10752));
+    assert_eq!(sim.particles.count(Kind::Wall), walls);
+    assert_eq!(sim.particles.count(Kind::Dummy), dummies);
+
+    let fl = of_kind(&sim, Kind::Fluid);
+    let solid: Vec<Vec3> = of_kind(&sim, Kind::Wall)
+        .into_iter()
+        .chain(of_kind(&sim, Kind::Dummy))
+        .collect();
+    let d = min_distance(&fl, &solid, 1.5 * l0);
+    assert!(
+        (d - l0).abs() < 1e-12 * l0,
+        "fluid–solid {d:e} vs l0 {l0:e}"
+    );
+    let d = min_distance(&fl, &of_kind(&sim, Kind::Dummy), 2.5 * l0);
+    assert!((d - 2.0 * l0).abs() < 1e-12 * l0, "fluid–dummy {d:e}");
+    // Every wall particle is one spacing from the fluid *space* (inner box), not further.
+    let inner_lo = Vec3::zeros();
+    let inner_hi = Vec3::new(19.0, 19.0, 26.0) * l0;
+    for w in of_kind(&sim, Kind::Wall) {
+        let gap = (w - w.sup(&inner_lo).inf(&inner_hi)).amax();
+        assert!(
+            (gap - l0).abs() < 1e-9 * l0,
+            "wall at {w} is {gap:e} from the inner box"
+        );
+    }
+}
+
+#[test]
+fn dam_break_tank_walls_are_one_spacing_from_the_fluid() {
+    let sim = builtin_sim("dam-break");
+    let l0 = sim.scenario.numerics.l0;
+    // Column 0..0.0543 × 0..0.0086 × 0..0.1115 at l0 = 2.8575 mm: 20 × 4 × 40.
+    assert_eq!(sim.particles.n_fluid(), 20 * 4 * 40);
+    // Tank inner extents 0..100 × 0..3 × 0..60.
+    let (walls, dummies) = tank_counts([101, 4, 61], 1, 3, false);
+    assert_eq!(sim.particles.count(Kind::Wall), walls);
+    assert_eq!(sim.particles.count(Kind::Dummy), dummies);
+    let fl = of_kind(&sim, Kind::Fluid);
+    let solid: Vec<Vec3> = of_kind(&sim, Kind::Wall)
+        .into_iter()
+        .chain(of_kind(&sim, Kind::Dummy))
+        .collect();
+    let d = min_distance(&fl, &solid, 1.5 * l0);
+    assert!(
+        (d - l0).abs() < 1e-12 * l0,
+        "fluid–solid {d:e} vs l0 {l0:e}"
+    );
+}
+
+#[test]
+fn closed_tank_has_a_lid() {
+    let text = r#"name = "closed"
+
+[numerics]
+l0 = 1.0e-3
+dt = 1.0e-4
+steps = 1
+
+[fluid]
+material = "water"
+
+[[geometry]]
+type = "box"
+min = [0.0, 0.0, 0.0]
+max = [4.0e-3, 4.0e-3, 4.0e-3]
+
+[[geometry]]
+type = "tank"
+min = [0.0, 0.0, 0.0]
+max = [4.0e-3, 4.0e-3, 4.0e-3]
+wall_layers = 2
+dummy_layers = 2
+closed = true
+"#;
+    let sim = build(text);
+    let l0 = 1.0e-3;
+    assert_eq!(sim.particles.n_fluid(), 125);
+    let (walls, dummies) = tank_counts([5, 5, 5], 2, 2, true);
+    assert_eq!(sim.particles.count(Kind::Wall), walls);
+    assert_eq!(sim.particles.count(Kind::Dummy), dummies);
+    let fl = of_kind(&sim, Kind::Fluid);
+    let walls = of_kind(&sim, Kind::Wall);
+    let d = min_distance(&fl, &walls, 1.5 * l0);
+    assert!((d - l0).abs() < 1e-12 * l0, "{d:e}");
+    // Wall above the top fluid layer (the lid).
+    let top = fl.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+    assert!(walls.iter().any(|w| (w.z - top - l0).abs() < 1e-9 * l0));
+    // Two wall layers: dummies start three spacings out.
+    let d = min_distance(&fl, &of_kind(&sim, Kind::Dummy), 3.5 * l0);
+    assert!((d - 3.0 * l0).abs() < 1e-12 * l0, "{d:e}");
+}
