@@ -7,6 +7,7 @@ use crate::geometry;
 use crate::kernel::{Radii, weight};
 use crate::models::{SurfaceContext, SurfaceForce};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
+use crate::operators::collision::Collision;
 use crate::operators::monaghan2000::Repulsion;
 use crate::operators::{Cloud, iribe_nakaza2010, koshizuka_oka1996 as ko};
 use crate::particles::{Kind, Particles, Vec3};
@@ -99,6 +100,8 @@ pub struct Simulation {
     pub free_surface: Vec<bool>,
     /// Surface-tension stage models.
     pub forces: Vec<Box<dyn SurfaceForce>>,
+    /// Kinds as seen by the pressure operators this step: walls without a PPE row are dummy.
+    pressure_kind: Vec<Kind>,
     gravity: Vec3,
     grid: CellGrid,
     solid_bins: Bins,
@@ -127,6 +130,7 @@ impl Simulation {
             number_density: vec![0.0; particles.len()],
             free_surface: vec![false; particles.len()],
             forces: Vec::new(),
+            pressure_kind: Vec::new(),
             solid_bins: Bins::default(),
             domain: (built.domain_min, built.domain_max),
             nl: NeighborLists::default(),
@@ -189,6 +193,7 @@ impl Simulation {
 
         // 5. PPE at r*.
         let t = Instant::now();
+        self.mark_pressure_walls(&dirichlet);
         let (a, b, rows) = self.assemble_ppe(&n_k, &dirichlet, dt);
         st.assembly_ms = ms(t);
         let t = Instant::now();
@@ -316,6 +321,30 @@ impl Simulation {
         for (x, u) in p.pos[..nf].iter_mut().zip(&u_star) {
             *x += u * dt;
         }
+        self.collide(dt);
+    }
+
+    /// Step 3b: collisions of particles closer than the collision distance (at r*).
+    fn collide(&mut self, dt: f64) {
+        let pp = &self.scenario.pressure;
+        if pp.collision_distance <= 0.0 {
+            return;
+        }
+        let model = Collision {
+            distance: pp.collision_distance * self.radii.l0,
+            restitution: pp.collision_restitution,
+        };
+        let nf = self.particles.n_fluid();
+        let (p, nl) = (&self.particles, &self.nl);
+        let du: Vec<Vec3> = (0..nf)
+            .into_par_iter()
+            .map(|i| model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind))
+            .collect();
+        let p = &mut self.particles;
+        for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(&du) {
+            *v += d;
+            *x += d * dt;
+        }
     }
 
     /// Step 4: Dirichlet flags (I3) of every listed particle at r*.
@@ -343,6 +372,33 @@ impl Simulation {
     }
 
     /// Step 5a: rows (non-Dirichlet listed particles), source terms and the matrix.
+    /// Walls that are Dirichlet (dry, above or beside the liquid) or out of reach carry no
+    /// pressure this step: they act as impermeable (Neumann) boundaries in the Laplacian and
+    /// the gradient instead of as P = 0 "gas" that would suck the liquid onto them.
+    fn mark_pressure_walls(&mut self, dirichlet: &[bool]) {
+        let mut pk = std::mem::take(&mut self.pressure_kind);
+        pk.clear();
+        pk.extend(
+            self.particles
+                .kind
+                .iter()
+                .map(|&k| if k == Kind::Wall { Kind::Dummy } else { k }),
+        );
+        for (s, &i) in self.nl.query.iter().enumerate() {
+            if self.particles.kind[i as usize] == Kind::Wall && !dirichlet[s] {
+                pk[i as usize] = Kind::Wall;
+            }
+        }
+        self.pressure_kind = pk;
+    }
+
+    fn pressure_cloud(&self) -> Cloud<'_> {
+        Cloud {
+            pos: &self.particles.pos,
+            kind: &self.pressure_kind,
+        }
+    }
+
     fn assemble_ppe(
         &mut self,
         n_k: &[f64],
@@ -378,11 +434,12 @@ impl Simulation {
             n0: r.nd.n0,
         };
         let slot_of = &self.slot_of;
+        let pc = self.pressure_cloud();
         let (a, b) = tm::assemble(
             &rows,
             |k| nl.all(slot_of[rows[k].particle as usize] as usize),
             &row_of,
-            &c,
+            &pc,
             &r.lap,
             &src,
         );
@@ -412,7 +469,7 @@ impl Simulation {
             w_l0: weight(r.l0, r.grad.re),
             re: r.grad.re,
         };
-        let (c, nl, press) = (self.cloud(), &self.nl, &self.particles.press);
+        let (c, nl, press) = (self.pressure_cloud(), &self.nl, &self.particles.press);
         let rho = self.liquid.density;
         let corrected = pp.corrected_gradient;
         let du: Vec<Vec3> = (0..nf)

@@ -68,7 +68,7 @@ impl Config {
     fn surface(&self, at: [i64; 3], h: f64) -> bool {
         let lc = LatticeConstants::compute(L0, RE);
         let i = self.at(at);
-        is_surface(i, &self.nbrs(i), &self.cloud(), &lc, h)
+        is_surface(i, &self.nbrs(i), &self.cloud(), &lc, h, Among::All)
     }
 }
 
@@ -171,20 +171,29 @@ fn umbrella_with_a_wrong_normal_is_not_empty() {
     let c = Config::new(FLAT);
     let i = c.at([0, 0, 0]);
     let nb = c.nbrs(i);
-    assert!(umbrella_is_empty(i, &Vec3::z(), &nb, &c.cloud(), 1.05 * L0));
+    assert!(umbrella_is_empty(
+        i,
+        &Vec3::z(),
+        &nb,
+        &c.cloud(),
+        1.05 * L0,
+        Among::All
+    ));
     assert!(!umbrella_is_empty(
         i,
         &-Vec3::z(),
         &nb,
         &c.cloud(),
-        1.05 * L0
+        1.05 * L0,
+        Among::All
     ));
     assert!(!umbrella_is_empty(
         i,
         &Vec3::x(),
         &nb,
         &c.cloud(),
-        1.05 * L0
+        1.05 * L0,
+        Among::All
     ));
 }
 
@@ -198,8 +207,8 @@ fn isolated_particle_is_surface() {
         kind: &kind,
     };
     assert_eq!(normal(0, &[], &cloud, &lc), Normal::Singular);
-    assert!(is_surface(0, &[], &cloud, &lc, 1.05 * L0));
-    assert!(is_surface(0, &[], &cloud, &lc, L0));
+    assert!(is_surface(0, &[], &cloud, &lc, 1.05 * L0, Among::All));
+    assert!(is_surface(0, &[], &cloud, &lc, L0, Among::All));
     // And as a Dirichlet particle (n* = 0 < β n0).
     let test = DirichletTest {
         beta: 0.97,

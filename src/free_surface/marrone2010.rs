@@ -49,12 +49,15 @@ pub fn normal(i: usize, nbrs: &[u32], c: &Cloud, lc: &LatticeConstants) -> Norma
 }
 
 /// Umbrella test (L11'): with `T = r_i + h n_i`, particle i is on the free surface iff no
-/// neighbour lies in the scan region (the cone of half-angle π/4 about n_i near i, the ball
-/// of radius h about T farther out). `h` in metres (METHOD A19: 1.05 l0).
-pub fn umbrella_is_empty(i: usize, n: &Vec3, nbrs: &[u32], c: &Cloud, h: f64) -> bool {
+/// neighbour of the set `scan` lies in the scan region (the cone of half-angle π/4 about n_i
+/// near i, the ball of radius h about T farther out). `h` in metres (METHOD A19: 1.05 l0).
+pub fn umbrella_is_empty(i: usize, n: &Vec3, nbrs: &[u32], c: &Cloud, h: f64, scan: Among) -> bool {
     let t = c.pos[i] + n * h;
     let near = std::f64::consts::SQRT_2 * h;
     nbrs.iter().all(|&j| {
+        if !scan.admits(c.kind[j as usize]) {
+            return true;
+        }
         let pj = c.pos[j as usize];
         let rt = pj - t;
         if (pj - c.pos[i]).norm() >= near {
@@ -66,11 +69,19 @@ pub fn umbrella_is_empty(i: usize, n: &Vec3, nbrs: &[u32], c: &Cloud, h: f64) ->
     })
 }
 
-/// Marrone surface decision for particle i over all neighbours within the gradient radius.
-pub fn is_surface(i: usize, nbrs: &[u32], c: &Cloud, lc: &LatticeConstants, h: f64) -> bool {
+/// Marrone surface decision for particle i: normal from all neighbours within the gradient
+/// radius (eqs. 24–27), umbrella scan over the neighbours of the set `scan`.
+pub fn is_surface(
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    lc: &LatticeConstants,
+    h: f64,
+    scan: Among,
+) -> bool {
     match normal(i, nbrs, c, lc) {
         Normal::Singular => true,
         Normal::Symmetric => false,
-        Normal::Unit(n) => umbrella_is_empty(i, &n, nbrs, c, h),
+        Normal::Unit(n) => umbrella_is_empty(i, &n, nbrs, c, h, scan),
     }
 }

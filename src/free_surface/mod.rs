@@ -1,10 +1,17 @@
 //! Free-surface particles of the PPE (Dirichlet P = 0), METHOD §4.5 (I3):
 //! `n*_i < β n0  AND  MarroneSurface(i)`, both evaluated at the predicted positions r*.
+//!
+//! Deviation from METHOD A18: the normal is computed from all particles, but the umbrella
+//! scan looks for *liquid* particles only. With solids in the scan, a liquid particle at the
+//! contact line of a dry wall that rises above the liquid (tank walls, the dam-break front)
+//! sees the dry wall in its umbrella, is not made Dirichlet, gets a strongly negative
+//! (clipped) pressure from its number-density deficit and pulls the surface apart; the
+//! hydrostatic tank diverged after ~600 steps that way.
 
 pub mod marrone2010;
 
 use crate::kernel::LatticeConstants;
-use crate::operators::Cloud;
+use crate::operators::{Among, Cloud};
 
 /// Parameters of the Dirichlet test.
 #[derive(Debug, Clone, Copy)]
@@ -30,6 +37,6 @@ impl DirichletTest {
         grad: &LatticeConstants,
     ) -> bool {
         n_star < self.beta * nd.n0
-            && (!self.marrone || marrone2010::is_surface(i, nbrs, c, grad, self.h))
+            && (!self.marrone || marrone2010::is_surface(i, nbrs, c, grad, self.h, Among::Liquid))
     }
 }

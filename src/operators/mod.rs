@@ -3,6 +3,7 @@
 //! All operators take the neighbour indices of one particle and read positions, velocities,
 //! pressures and kinds from slices; they are pure and run in parallel over particles.
 
+pub mod collision;
 pub mod iribe_nakaza2010;
 pub mod koshizuka_oka1996;
 pub mod monaghan2000;
@@ -27,6 +28,8 @@ pub enum Among {
     All,
     /// Pressure-carrying particles (liquid, wall): gradient, divergence, Laplacian.
     PressureCarrying,
+    /// Liquid particles only.
+    Liquid,
 }
 
 impl Among {
@@ -36,6 +39,7 @@ impl Among {
         match self {
             Among::All => true,
             Among::PressureCarrying => k.carries_pressure(),
+            Among::Liquid => k == Kind::Fluid,
         }
     }
 }

@@ -119,6 +119,11 @@ pub struct PressureParams {
     /// Use the Iribe–Nakaza corrective matrix M^{-1} in the pressure gradient (L6);
     /// false gives the plain Koshizuka–Oka gradient (L2).
     pub corrected_gradient: bool,
+    /// Collision distance in l0 for the pairwise collision model (0 = off; not in the
+    /// paper, standard MPS practice, see `operators::collision`).
+    pub collision_distance: f64,
+    /// Coefficient of restitution of the collision model.
+    pub collision_restitution: f64,
 }
 
 /// `[fluid]`.
@@ -317,6 +322,8 @@ impl Default for PressureParams {
             monaghan_eps_pos: 0.01,
             monaghan_power: 4,
             corrected_gradient: true,
+            collision_distance: 0.5,
+            collision_restitution: 0.2,
         }
     }
 }
