@@ -204,6 +204,7 @@ impl Simulation {
         let p = &self.scenario.pressure;
         let info = pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations);
         self.store_pressure(&rows, &x);
+        self.release_unpressurised_walls();
         st.solve_ms = ms(t);
         st.ppe_iterations = info.iterations;
         st.ppe_residual = info.residual;
@@ -353,6 +354,7 @@ impl Simulation {
         let test = DirichletTest {
             beta: pp.beta,
             marrone: pp.marrone,
+            beta_low: pp.beta_low,
             h: pp.marrone_h * self.radii.l0,
         };
         let (c, nl, r) = (self.cloud(), &self.nl, &self.radii);
@@ -390,6 +392,17 @@ impl Simulation {
             }
         }
         self.pressure_kind = pk;
+    }
+
+    /// After the solve, walls left without a positive pressure (clipped) do not push the
+    /// liquid either: like dry walls they drop out of the gradient and of M_i.
+    fn release_unpressurised_walls(&mut self) {
+        let press = &self.particles.press;
+        for (k, &p) in self.pressure_kind.iter_mut().zip(press) {
+            if *k == Kind::Wall && p <= 0.0 {
+                *k = Kind::Dummy;
+            }
+        }
     }
 
     fn pressure_cloud(&self) -> Cloud<'_> {

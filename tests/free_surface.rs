@@ -213,6 +213,7 @@ fn isolated_particle_is_surface() {
     let test = DirichletTest {
         beta: 0.97,
         marrone: true,
+        beta_low: 0.0,
         h: 1.05 * L0,
     };
     assert!(test.is_dirichlet(0, 0.0, &[], &cloud, &lc, &lc));
@@ -224,6 +225,7 @@ fn dirichlet_combines_number_density_and_marrone() {
     let test = DirichletTest {
         beta: 0.97,
         marrone: true,
+        beta_low: 0.0,
         h: 1.05 * L0,
     };
     let flat = Config::new(FLAT);

@@ -1,6 +1,11 @@
 //! Free-surface particles of the PPE (Dirichlet P = 0), METHOD §4.5 (I3):
 //! `n*_i < β n0  AND  MarroneSurface(i)`, both evaluated at the predicted positions r*.
 //!
+//! Interpretation: a particle with n* below `beta_low · n0` (0.8; a flat surface has 0.74, the
+//! layer below it 0.9993) is Dirichlet without the geometric test. In splashes the umbrella
+//! of a scattered particle is rarely empty; left as a PPE row with only Dirichlet
+//! neighbours it took 37 kPa from a converging jet and diverged the dam break.
+//!
 //! Deviation from METHOD A18: the normal is computed from all particles, but the umbrella
 //! scan looks for *liquid* particles only. With solids in the scan, a liquid particle at the
 //! contact line of a dry wall that rises above the liquid (tank walls, the dam-break front)
@@ -20,6 +25,8 @@ pub struct DirichletTest {
     pub beta: f64,
     /// Apply Marrone's test as the auxiliary condition (I3); false = number density only.
     pub marrone: bool,
+    /// Below `beta_low · n0` the particle is Dirichlet without the geometric test.
+    pub beta_low: f64,
     /// Marrone scan radius h [m].
     pub h: f64,
 }
@@ -37,6 +44,8 @@ impl DirichletTest {
         grad: &LatticeConstants,
     ) -> bool {
         n_star < self.beta * nd.n0
-            && (!self.marrone || marrone2010::is_surface(i, nbrs, c, grad, self.h, Among::Liquid))
+            && (!self.marrone
+                || n_star < self.beta_low * nd.n0
+                || marrone2010::is_surface(i, nbrs, c, grad, self.h, Among::Liquid))
     }
 }

@@ -11,7 +11,7 @@ use crate::particles::{Kind, Vec3};
 /// Collision parameters.
 #[derive(Debug, Clone, Copy)]
 pub struct Collision {
-    /// Pairs closer than this [m] collide (default 0.5 l0).
+    /// Pairs closer than this [m] collide (scenario default 0.8 l0).
     pub distance: f64,
     /// Coefficient of restitution (default 0.2).
     pub restitution: f64,

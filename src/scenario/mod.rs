@@ -106,6 +106,8 @@ pub struct PressureParams {
     pub beta: f64,
     /// Combine the number-density test with Marrone's geometric test (I3).
     pub marrone: bool,
+    /// Below `beta_low · n0` a particle is Dirichlet whatever Marrone's test says (0 = off).
+    pub beta_low: f64,
     /// Marrone scan radius h in l0 (METHOD A19: 1.05).
     pub marrone_h: f64,
     /// Clip negative pressures to 0 after the solve (METHOD §4.4).
@@ -316,13 +318,14 @@ impl Default for PressureParams {
             compressibility: 4.5e-10,
             beta: 0.97,
             marrone: true,
+            beta_low: 0.8,
             marrone_h: 1.05,
             clip_negative: true,
             monaghan_eps_neg: 0.2,
             monaghan_eps_pos: 0.01,
             monaghan_power: 4,
             corrected_gradient: true,
-            collision_distance: 0.5,
+            collision_distance: 0.8,
             collision_restitution: 0.2,
         }
     }

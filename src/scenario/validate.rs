@@ -105,6 +105,12 @@ pub fn validate(sc: &Scenario) -> Check {
         ));
     }
     positive("pressure.marrone_h", p.marrone_h)?;
+    if !(p.beta_low >= 0.0 && p.beta_low <= p.beta) {
+        return Err((
+            "pressure.beta_low".into(),
+            format!("must be in [0, beta = {}], got {}", p.beta, p.beta_low),
+        ));
+    }
     non_negative("pressure.monaghan_eps_neg", p.monaghan_eps_neg)?;
     non_negative("pressure.monaghan_eps_pos", p.monaghan_eps_pos)?;
     if !(1..=12).contains(&p.monaghan_power) {
