@@ -36,6 +36,13 @@ impl CellGrid {
         }
     }
 
+    /// Distance from coordinate `v` (axis `a`) to the slab of cell index `k`, 0 inside it.
+    #[inline]
+    fn gap(&self, v: f64, k: i64, a: usize) -> f64 {
+        let lo = self.origin[a] + k as f64 * self.cell;
+        (lo - v).max(v - (lo + self.cell)).max(0.0)
+    }
+
     /// Number of cells.
     pub fn n_cells(&self) -> usize {
         (self.dims[0] * self.dims[1] * self.dims[2]) as usize
@@ -62,11 +69,20 @@ impl CellGrid {
     }
 }
 
-/// Particles binned by cell (counting sort): `items[start[c]..start[c+1]]` are in cell `c`.
+/// Particles binned by cell (counting sort) over the box of cells they occupy:
+/// `items[start[c]..start[c+1]]` are in local cell `c`. Keeping only the occupied box makes
+/// the offsets small and cache-resident (the domain of `droplet-paper` has 292k cells, its
+/// fluid only a few thousand).
 #[derive(Debug, Clone, Default)]
 pub struct Bins {
+    /// Lowest cell coordinates of the box.
+    lo: [i64; 3],
+    /// Box size in cells (0 when empty).
+    dims: [i64; 3],
     start: Vec<u32>,
     items: Vec<u32>,
+    /// Positions of `items`, in the same order: the query loop streams them contiguously.
+    pos: Vec<Vec3>,
 }
 
 impl Bins {
@@ -76,11 +92,26 @@ impl Bins {
         pos: &[Vec3],
         indices: impl Iterator<Item = usize> + Clone,
     ) -> Self {
-        let nc = grid.n_cells();
+        let (mut lo, mut hi) = ([i64::MAX; 3], [i64::MIN; 3]);
+        for i in indices.clone() {
+            let c = grid.coords(&pos[i]);
+            for a in 0..3 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        }
+        if lo[0] > hi[0] {
+            return Self::default();
+        }
+        let dims = [0, 1, 2].map(|a| hi[a] - lo[a] + 1);
+        let local = |p: &Vec3| {
+            let c = grid.coords(p);
+            ((c[0] - lo[0]) + dims[0] * ((c[1] - lo[1]) + dims[1] * (c[2] - lo[2]))) as usize
+        };
+        let nc = (dims[0] * dims[1] * dims[2]) as usize;
         let mut count = vec![0u32; nc + 1];
         for i in indices.clone() {
-            let c = grid.cell_of(&pos[i]).expect("binned particle inside grid");
-            count[c + 1] += 1;
+            count[local(&pos[i]) + 1] += 1;
         }
         for c in 0..nc {
             count[c + 1] += count[c];
@@ -88,14 +119,34 @@ impl Bins {
         let mut fill = count.clone();
         let mut items = vec![0u32; count[nc] as usize];
         for i in indices {
-            let c = grid.cell_of(&pos[i]).expect("binned particle inside grid");
+            let c = local(&pos[i]);
             items[fill[c] as usize] = i as u32;
             fill[c] += 1;
         }
+        let bpos = items.iter().map(|&i| pos[i as usize]).collect();
         Self {
+            lo,
+            dims,
             start: count,
             items,
+            pos: bpos,
         }
+    }
+
+    /// Item range of the cells `x0..=x1` of global row (y, z), or `None` outside the box.
+    #[inline]
+    fn row(&self, x0: i64, x1: i64, y: i64, z: i64) -> Option<std::ops::Range<usize>> {
+        let (ly, lz) = (y - self.lo[1], z - self.lo[2]);
+        if ly < 0 || ly >= self.dims[1] || lz < 0 || lz >= self.dims[2] {
+            return None;
+        }
+        let a = (x0 - self.lo[0]).max(0);
+        let b = (x1 - self.lo[0]).min(self.dims[0] - 1);
+        if a > b {
+            return None;
+        }
+        let base = self.dims[0] * (ly + self.dims[1] * lz);
+        Some(self.start[(base + a) as usize] as usize..self.start[(base + b + 1) as usize] as usize)
     }
 
     /// Particle indices in cell-sorted order.
@@ -180,25 +231,35 @@ impl NeighborLists {
                         if z < 0 || z >= grid.dims[2] {
                             continue;
                         }
+                        let gz = grid.gap(p.z, z, 2);
                         for dy in -reach..=reach {
                             let y = c[1] + dy;
                             if y < 0 || y >= grid.dims[1] {
                                 continue;
                             }
-                            let x0 = (c[0] - reach).max(0);
-                            let x1 = (c[0] + reach).min(grid.dims[0] - 1);
+                            // Only the x extent the sphere of radius r_max reaches in this row.
+                            let gy = grid.gap(p.y, y, 1);
+                            let rem = r_max2 - gy * gy - gz * gz;
+                            if rem < 0.0 {
+                                continue;
+                            }
+                            let half = rem.sqrt();
+                            let x0 =
+                                (((p.x - half - grid.origin.x) / grid.cell).floor() as i64).max(0);
+                            let x1 = (((p.x + half - grid.origin.x) / grid.cell).floor() as i64)
+                                .min(grid.dims[0] - 1);
                             if x0 > x1 {
                                 continue;
                             }
-                            let row = grid.dims[0] * (y + grid.dims[1] * z);
-                            let (c0, c1) = ((row + x0) as usize, (row + x1) as usize);
                             for b in bins {
-                                let range = b.start[c0] as usize..b.start[c1 + 1] as usize;
-                                for &j in &b.items[range] {
+                                let Some(range) = b.row(x0, x1, y, z) else {
+                                    continue;
+                                };
+                                for (&j, pj) in b.items[range.clone()].iter().zip(&b.pos[range]) {
+                                    let d2 = (pj - p).norm_squared();
                                     if j == qi {
                                         continue;
                                     }
-                                    let d2 = (pos[j as usize] - p).norm_squared();
                                     if d2 < r_near2 {
                                         out.push(j);
                                     } else if d2 < r_max2 {

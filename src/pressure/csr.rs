@@ -40,7 +40,6 @@ impl Csr {
     /// Diagonal entries (0 where absent).
     pub fn diagonal(&self) -> Vec<f64> {
         (0..self.n())
-            .into_par_iter()
             .map(|r| {
                 let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
                 (a..b)
@@ -49,15 +48,25 @@ impl Csr {
             })
             .collect()
     }
-    /// y = A x (rows in parallel; each row summed in stored order, so deterministic).
+    /// Row `r` of A times x, summed in stored order.
+    #[inline]
+    pub fn row_dot(&self, r: usize, x: &[f64]) -> f64 {
+        let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+        let mut s = 0.0;
+        for k in a..b {
+            s += self.val[k] * x[self.col[k] as usize];
+        }
+        s
+    }
+
+    /// y = A x (rows in parallel chunks; each row summed in stored order, so deterministic).
     pub fn mul(&self, x: &[f64], y: &mut [f64]) {
-        y.par_iter_mut().enumerate().for_each(|(r, yr)| {
-            let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
-            let mut s = 0.0;
-            for k in a..b {
-                s += self.val[k] * x[self.col[k] as usize];
-            }
-            *yr = s;
-        });
+        y.par_chunks_mut(crate::reduce::CHUNK)
+            .enumerate()
+            .for_each(|(c, yc)| {
+                for (k, yr) in yc.iter_mut().enumerate() {
+                    *yr = self.row_dot(c * crate::reduce::CHUNK + k, x);
+                }
+            });
     }
 }

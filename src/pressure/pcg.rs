@@ -1,8 +1,16 @@
 //! Jacobi-preconditioned conjugate gradients for the SPD pressure system (METHOD §4.4),
 //! warm-started from the previous pressure; deterministic for any thread count.
+//!
+//! Each iteration makes two parallel passes: the product `q = A p` fused with `p·q`, and one
+//! update pass (x, r, z) fused with `r·z` and `r·r`. Work is split in fixed chunks of
+//! [`reduce::CHUNK`] rows (a small system runs on one thread, without scheduling overhead),
+//! and partial sums are added in chunk order.
 
 use super::csr::Csr;
 use crate::reduce;
+
+/// Rows per parallel chunk of the solver (fixed for determinism).
+const CHUNK: usize = 4096;
 use rayon::prelude::*;
 
 /// Outcome of a solve.
@@ -30,46 +38,37 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
     }
     let inv_diag: Vec<f64> = a
         .diagonal()
-        .into_par_iter()
-        .map(|d| if d != 0.0 { 1.0 / d } else { 1.0 })
+        .iter()
+        .map(|&d| if d != 0.0 { 1.0 / d } else { 1.0 })
         .collect();
     let mut r = vec![0.0; n];
     a.mul(x, &mut r);
-    r.par_iter_mut().zip(b).for_each(|(ri, bi)| *ri = bi - *ri);
-    let mut z: Vec<f64> = r
-        .par_iter()
-        .zip(&inv_diag)
-        .map(|(ri, di)| ri * di)
-        .collect();
+    for (ri, bi) in r.iter_mut().zip(b) {
+        *ri = bi - *ri;
+    }
+    let mut z: Vec<f64> = r.iter().zip(&inv_diag).map(|(ri, di)| ri * di).collect();
     let mut p = z.clone();
     let mut q = vec![0.0; n];
     let mut rz = reduce::dot(&r, &z);
     let mut rnorm = reduce::dot(&r, &r).sqrt();
     let mut it = 0;
     while rnorm > tol * bnorm && it < max_iter {
-        a.mul(&p, &mut q);
-        let pq = reduce::dot(&p, &q);
+        let pq = mul_dot(a, &p, &mut q);
         if pq <= 0.0 || !pq.is_finite() {
             break;
         }
         let alpha = rz / pq;
-        x.par_iter_mut()
-            .zip(&p)
-            .for_each(|(xi, pi)| *xi += alpha * pi);
-        r.par_iter_mut()
-            .zip(&q)
-            .for_each(|(ri, qi)| *ri -= alpha * qi);
-        z.par_iter_mut()
-            .zip(&r)
-            .zip(&inv_diag)
-            .for_each(|((zi, ri), di)| *zi = ri * di);
-        let rz_new = reduce::dot(&r, &z);
+        let (rz_new, rr) = update(alpha, &p, &q, &inv_diag, x, &mut r, &mut z);
         let beta = rz_new / rz;
         rz = rz_new;
-        p.par_iter_mut()
-            .zip(&z)
-            .for_each(|(pi, zi)| *pi = zi + beta * *pi);
-        rnorm = reduce::dot(&r, &r).sqrt();
+        rnorm = rr.sqrt();
+        p.par_chunks_mut(CHUNK)
+            .zip(z.par_chunks(CHUNK))
+            .for_each(|(pc, zc)| {
+                for (pi, zi) in pc.iter_mut().zip(zc) {
+                    *pi = zi + beta * *pi;
+                }
+            });
         it += 1;
     }
     SolveInfo {
@@ -77,6 +76,57 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
         residual: rnorm / bnorm,
         converged: rnorm <= tol * bnorm,
     }
+}
+
+/// `q = A p`, returning `p·q` (chunked, deterministic).
+fn mul_dot(a: &Csr, p: &[f64], q: &mut [f64]) -> f64 {
+    let parts: Vec<f64> = q
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(c, qc)| {
+            let mut s = 0.0;
+            for (k, qr) in qc.iter_mut().enumerate() {
+                let row = c * CHUNK + k;
+                *qr = a.row_dot(row, p);
+                s += *qr * p[row];
+            }
+            s
+        })
+        .collect();
+    parts.iter().sum()
+}
+
+/// `x += αp, r −= αq, z = D⁻¹r`, returning `(r·z, r·r)` (chunked, deterministic).
+fn update(
+    alpha: f64,
+    p: &[f64],
+    q: &[f64],
+    inv_diag: &[f64],
+    x: &mut [f64],
+    r: &mut [f64],
+    z: &mut [f64],
+) -> (f64, f64) {
+    let parts: Vec<(f64, f64)> = x
+        .par_chunks_mut(CHUNK)
+        .zip(r.par_chunks_mut(CHUNK))
+        .zip(z.par_chunks_mut(CHUNK))
+        .enumerate()
+        .map(|(c, ((xc, rc), zc))| {
+            let (mut rz, mut rr) = (0.0, 0.0);
+            for k in 0..xc.len() {
+                let i = c * CHUNK + k;
+                xc[k] += alpha * p[i];
+                rc[k] -= alpha * q[i];
+                zc[k] = rc[k] * inv_diag[i];
+                rz += rc[k] * zc[k];
+                rr += rc[k] * rc[k];
+            }
+            (rz, rr)
+        })
+        .collect();
+    parts
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (c, d)| (a + c, b + d))
 }
 
 #[cfg(test)]
@@ -87,7 +137,7 @@ mod tests {
     #[test]
     fn pcg_matches_direct_cholesky_solve() {
         // SPD system: graph Laplacian of a random sparse graph plus a positive diagonal.
-        let n = 300;
+        let n = 3000;
         let mut s = 7u64;
         let mut rnd = || {
             s = s
