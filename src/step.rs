@@ -202,7 +202,11 @@ impl Simulation {
             .map(|r| self.particles.press[r.particle as usize])
             .collect();
         let p = &self.scenario.pressure;
-        let info = pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations);
+        let info = match p.solver.as_str() {
+            #[cfg(feature = "amg")]
+            "amg-cg" => crate::pressure::amg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations),
+            _ => pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations),
+        };
         self.store_pressure(&rows, &x);
         self.release_unpressurised_walls();
         st.solve_ms = ms(t);

@@ -3,6 +3,10 @@
 use nureru::run::{self, RunOptions};
 use nureru::scenario::Scenario;
 use nureru::step::Simulation;
+use std::sync::Mutex;
+
+/// Serialises the tests that use `run::run` (one of them sets the global Ctrl-C flag).
+static RUNS: Mutex<()> = Mutex::new(());
 
 /// A 10 x 10 x 10 water box in an open tank; `gravity` and `dt` set by the caller.
 fn tank_scenario(gravity: f64, dt: f64, steps: u64) -> Scenario {
@@ -102,6 +106,7 @@ fn bit_identical_for_one_and_two_threads() {
 
 #[test]
 fn diverging_run_reports_and_keeps_last_good_frame() {
+    let _guard = RUNS.lock().unwrap_or_else(|e| e.into_inner());
     // dt 50x too large for the falling column: velocities pass l0/dt within a few steps.
     let sc = tank_scenario(-9.81, 5e-3, 400);
     let dir = std::env::temp_dir().join(format!("nureru-diverge-{}", std::process::id()));
@@ -142,5 +147,73 @@ fn diverging_run_reports_and_keeps_last_good_frame() {
     let last = nureru::io::vtu::read_vtu(frames.last().expect("a frame")).expect("readable");
     assert_eq!(last.points.len(), 1000);
     assert!(last.points.iter().flatten().all(|c| c.is_finite()));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn fluid_leaving_the_domain_is_removed_and_counted() {
+    // A 4 x 4 x 4 drop falling freely next to a small plate (no wall under it), with the
+    // domain ending 5 l0 below: every particle falls out, is removed and counted.
+    let text = r#"
+name = "test-escape"
+[numerics]
+l0 = 1.0e-3
+dt = 1.0e-4
+steps = 600
+[fluid]
+material = "water"
+[[geometry]]
+type = "box"
+min = [0.0, 0.0, 0.0]
+max = [0.003, 0.003, 0.003]
+[[geometry]]
+type = "plate"
+center = [0.02, 0.0, 0.0]
+count = [4, 4]
+[domain]
+min = [-0.005, -0.005, -0.005]
+max = [0.03, 0.01, 0.01]
+"#;
+    let sc = Scenario::from_toml(text, "test-escape").expect("valid");
+    let mut sim = Simulation::new(sc).expect("geometry");
+    assert_eq!(sim.particles.n_fluid(), 64);
+    let mut ended = None;
+    for _ in 0..600 {
+        if let Err(e) = sim.step() {
+            ended = Some(e.to_string());
+            break;
+        }
+    }
+    // The top layer (z = 3 mm) falls freely to the domain floor (z = -5 mm) in
+    // sqrt(2 * 0.008 / 9.81) = 40.4 ms = 404 steps.
+    assert_eq!(sim.removed, 64, "removed {}", sim.removed);
+    assert!(
+        (395..=415).contains(&sim.steps),
+        "left after {} steps",
+        sim.steps
+    );
+    let msg = ended.expect("run ends when no fluid is left");
+    assert!(msg.contains("no fluid"), "{msg}");
+}
+
+#[test]
+fn interrupted_run_writes_its_summary() {
+    let _guard = RUNS.lock().unwrap_or_else(|e| e.into_inner());
+    let sc = tank_scenario(-9.81, 1e-4, 50);
+    let dir = std::env::temp_dir().join(format!("nureru-interrupt-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let opts = RunOptions {
+        out: Some(dir.clone()),
+        runs_dir: std::env::temp_dir(),
+        quiet: true,
+        ..Default::default()
+    };
+    run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
+    let out = run::run(sc, &opts);
+    run::INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
+    let out = out.expect("run");
+    assert_eq!(out.summary.status, "interrupted");
+    assert_eq!(out.summary.steps, 0);
+    assert!(dir.join("summary.json").is_file() && dir.join("run.pvd").is_file());
     let _ = std::fs::remove_dir_all(&dir);
 }

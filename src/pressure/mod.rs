@@ -1,6 +1,8 @@
 //! Pressure Poisson equation: Tanaka–Masunaga assembly (METHOD §4.4) into CSR and a
 //! preconditioned conjugate-gradient solve with warm start.
 
+#[cfg(feature = "amg")]
+pub mod amg;
 pub mod csr;
 pub mod pcg;
 pub mod tanaka_masunaga2010;

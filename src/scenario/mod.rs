@@ -94,6 +94,9 @@ pub struct Numerics {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PressureParams {
+    /// Linear solver: `pcg-jacobi` (default, deterministic for any thread count) or
+    /// `amg-cg` (algebraic-multigrid-preconditioned CG, feature `amg`).
+    pub solver: String,
     /// Relative residual ‖r‖/‖b‖ at which PCG stops.
     pub tolerance: f64,
     /// Iteration cap of PCG.
@@ -312,6 +315,7 @@ fn d_three() -> u32 {
 impl Default for PressureParams {
     fn default() -> Self {
         Self {
+            solver: "pcg-jacobi".into(),
             tolerance: 1e-8,
             max_iterations: 2000,
             gamma_tm: 0.05,

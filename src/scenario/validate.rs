@@ -87,6 +87,22 @@ pub fn validate(sc: &Scenario) -> Check {
     positive("numerics.blowup_courant", n.blowup_courant)?;
 
     let p = &sc.pressure;
+    match p.solver.as_str() {
+        "pcg-jacobi" => {}
+        "amg-cg" if cfg!(feature = "amg") => {}
+        "amg-cg" => {
+            return Err((
+                "pressure.solver".into(),
+                "`amg-cg` needs nureru built with the `amg` feature".into(),
+            ));
+        }
+        other => {
+            return Err((
+                "pressure.solver".into(),
+                format!("unknown solver `{other}`; known: pcg-jacobi, amg-cg"),
+            ));
+        }
+    }
     if !(p.tolerance > 0.0 && p.tolerance < 1.0) {
         return Err((
             "pressure.tolerance".into(),
