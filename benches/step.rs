@@ -1,9 +1,10 @@
-//! Criterion benchmarks: neighbour search and a full time step on (a) the 3-D dam break at
+//! Criterion benchmarks: neighbour search, PPE assembly, PPE solve and a full time step on (a) the 3-D dam break at
 //! about 50,000 fluid particles and (b) `droplet-paper` (2,222 fluid + 40,000 wall/dummy).
 //! After each group the mean split of a step (neighbours / explicit / PPE assembly / PPE
 //! solve / correction) and the PCG iterations are printed.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use nureru::pressure::pcg;
 use nureru::scenario::builtin;
 use nureru::step::{Simulation, StepStats};
 use std::time::Duration;
@@ -48,6 +49,17 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
     let mut stats = Vec::new();
     g.bench_function("step", |b| {
         b.iter(|| stats.push(sim.step().expect("stable")))
+    });
+    // Assembly and solve of one fixed system (the simulation is mid-step afterwards).
+    let inputs = sim.prepare_ppe();
+    g.bench_function("ppe_assembly", |b| b.iter(|| sim.assemble_only(&inputs)));
+    let sys = sim.assemble_only(&inputs);
+    let p = sim.scenario.pressure.clone();
+    g.bench_function("ppe_solve", |b| {
+        b.iter(|| {
+            let mut x = sys.x0.clone();
+            pcg::solve(&sys.a, &sys.b, &mut x, p.tolerance, p.max_iterations)
+        })
     });
     g.finish();
     report(label, &stats);

@@ -76,6 +76,22 @@ impl StepStats {
     }
 }
 
+/// Inputs of the PPE assembly (see [`Simulation::prepare_ppe`]).
+pub struct PpeInputs {
+    n_k: Vec<f64>,
+    dirichlet: Vec<bool>,
+}
+
+/// A pressure system `A x = b` with its warm-start guess.
+pub struct PpeSystem {
+    /// Matrix.
+    pub a: crate::pressure::csr::Csr,
+    /// Right-hand side.
+    pub b: Vec<f64>,
+    /// Warm start (pressures of the previous step).
+    pub x0: Vec<f64>,
+}
+
 /// A running simulation.
 pub struct Simulation {
     /// The validated scenario.
@@ -163,6 +179,33 @@ impl Simulation {
     pub fn max_speed(&self) -> f64 {
         let v = &self.particles.vel;
         reduce::max(self.particles.n_fluid(), |i| v[i].norm()).max(0.0)
+    }
+
+    /// Benchmark helper: run steps 1–4 of the next step (neighbours, explicit stage, free
+    /// surface) and return what the PPE assembly needs. Leaves the simulation in the middle
+    /// of a step (positions at r*): only [`Simulation::assemble_only`] may follow.
+    pub fn prepare_ppe(&mut self) -> PpeInputs {
+        let dt = self.scenario.numerics.dt;
+        self.search_neighbours();
+        let n_k = self.number_density_now();
+        let acc = self.surface_accelerations();
+        self.predict(&acc, dt);
+        let n_star = self.number_density_now();
+        let dirichlet = self.dirichlet_flags(&n_star);
+        self.mark_pressure_walls(&dirichlet);
+        PpeInputs { n_k, dirichlet }
+    }
+
+    /// Benchmark helper: step 5a alone (rows, sources, matrix) from [`Simulation::prepare_ppe`];
+    /// returns the system with the warm-start guess.
+    pub fn assemble_only(&mut self, inputs: &PpeInputs) -> PpeSystem {
+        let dt = self.scenario.numerics.dt;
+        let (a, b, rows) = self.assemble_ppe(&inputs.n_k, &inputs.dirichlet, dt);
+        let x0 = rows
+            .iter()
+            .map(|r| self.particles.press[r.particle as usize])
+            .collect();
+        PpeSystem { a, b, x0 }
     }
 
     /// Advance one time step (METHOD §9.1). On divergence the state of the start of the
