@@ -2,8 +2,8 @@
 //! Monaghan repulsion of (I2) inside the pair difference.
 
 use super::monaghan2000::Repulsion;
-use super::{Among, Cloud, min_eigenvalue, moment_matrix};
-use crate::kernel::{LatticeConstants, weight};
+use super::{Among, Cloud, for_each_pair, min_eigenvalue, moment_matrix};
+use crate::kernel::LatticeConstants;
 use crate::particles::Vec3;
 use nalgebra::Matrix3;
 
@@ -63,20 +63,9 @@ fn raw_sum(
     lc: &LatticeConstants,
     g: impl Fn(usize, f64) -> f64,
 ) -> Vec3 {
-    let (pos, kind, re) = (c.pos, c.kind, lc.re);
     let mut s = Vec3::zeros();
-    for &j in nbrs {
-        let j = j as usize;
-        if !Among::PressureCarrying.admits(kind[j]) {
-            continue;
-        }
-        let r = pos[j] - pos[i];
-        let r2 = r.norm_squared();
-        let d = r2.sqrt();
-        let w = weight(d, re);
-        if w > 0.0 {
-            s += r * (g(j, d) * w / r2);
-        }
-    }
+    for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, r, d, w| {
+        s += r * (g(j, d) * w / (d * d));
+    });
     s * (3.0 / lc.n0)
 }

@@ -1,7 +1,7 @@
 //! Standard MPS operators of Koshizuka & Oka (1996): number density (L1), divergence (L3),
 //! Laplacian (L4) and the viscous term (L8).
 
-use super::{Among, Cloud};
+use super::{Among, Cloud, for_each_pair};
 use crate::kernel::{LatticeConstants, weight};
 use crate::particles::Vec3;
 
@@ -16,52 +16,28 @@ pub fn number_density(i: usize, nbrs: &[u32], pos: &[Vec3], lc: &LatticeConstant
 /// Divergence, eq. (L3): `(d/n0) Σ (u_j − u_i)·r_ij / r_ij² · w(r_ij)` over liquid and wall
 /// neighbours (walls carry their prescribed velocity).
 pub fn divergence(i: usize, nbrs: &[u32], c: &Cloud, vel: &[Vec3], lc: &LatticeConstants) -> f64 {
-    let (pos, kind, re) = (c.pos, c.kind, lc.re);
     let mut s = 0.0;
-    for &j in nbrs {
-        let j = j as usize;
-        if !Among::PressureCarrying.admits(kind[j]) {
-            continue;
-        }
-        let r = pos[j] - pos[i];
-        let r2 = r.norm_squared();
-        let w = weight(r2.sqrt(), re);
-        if w > 0.0 {
-            s += (vel[j] - vel[i]).dot(&r) / r2 * w;
-        }
-    }
+    for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, r, d, w| {
+        s += (vel[j] - vel[i]).dot(&r) / (d * d) * w;
+    });
     3.0 * s / lc.n0
 }
 
 /// Laplacian of a vector field, eq. (L4) with coefficient `2d/(λ n0)`, over liquid and wall
 /// neighbours. Times ν it is the viscous acceleration of eq. (L8).
 pub fn laplacian_vec(i: usize, nbrs: &[u32], c: &Cloud, f: &[Vec3], lc: &LatticeConstants) -> Vec3 {
-    let (pos, kind, re) = (c.pos, c.kind, lc.re);
     let mut s = Vec3::zeros();
-    for &j in nbrs {
-        let j = j as usize;
-        if !Among::PressureCarrying.admits(kind[j]) {
-            continue;
-        }
-        let w = weight((pos[j] - pos[i]).norm(), re);
-        if w > 0.0 {
-            s += (f[j] - f[i]) * w;
-        }
-    }
+    for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, _, _, w| {
+        s += (f[j] - f[i]) * w;
+    });
     s * (6.0 / (lc.lambda * lc.n0))
 }
 
 /// Laplacian of a scalar field, eq. (L4), over liquid and wall neighbours.
 pub fn laplacian(i: usize, nbrs: &[u32], c: &Cloud, f: &[f64], lc: &LatticeConstants) -> f64 {
-    let (pos, kind, re) = (c.pos, c.kind, lc.re);
     let mut s = 0.0;
-    for &j in nbrs {
-        let j = j as usize;
-        if !Among::PressureCarrying.admits(kind[j]) {
-            continue;
-        }
-        let w = weight((pos[j] - pos[i]).norm(), re);
+    for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, _, _, w| {
         s += (f[j] - f[i]) * w;
-    }
+    });
     s * (6.0 / (lc.lambda * lc.n0))
 }

@@ -44,6 +44,32 @@ impl Among {
     }
 }
 
+/// Call `f(j, r_ij, |r_ij|, w(|r_ij|))` for every neighbour j admitted by `among` with a
+/// non-zero weight for radius `re` (r_ij = r_j − r_i). All pair sums of the operators use it.
+#[inline]
+pub fn for_each_pair(
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    among: Among,
+    re: f64,
+    mut f: impl FnMut(usize, Vec3, f64, f64),
+) {
+    let p = c.pos[i];
+    for &j in nbrs {
+        let j = j as usize;
+        if !among.admits(c.kind[j]) {
+            continue;
+        }
+        let r = c.pos[j] - p;
+        let d = r.norm();
+        let w = weight(d, re);
+        if w > 0.0 {
+            f(j, r, d, w);
+        }
+    }
+}
+
 /// Moment (corrective) matrix, eqs. (24) / (L5):
 /// `M_i = (d/n0) Σ (r_ij ⊗ r_ij) / r_ij² · w(r_ij)`.
 pub fn moment_matrix(
@@ -53,20 +79,10 @@ pub fn moment_matrix(
     among: Among,
     lc: &LatticeConstants,
 ) -> Matrix3<f64> {
-    let (pos, kind, re) = (c.pos, c.kind, lc.re);
     let mut m = Matrix3::zeros();
-    for &j in nbrs {
-        let j = j as usize;
-        if !among.admits(kind[j]) {
-            continue;
-        }
-        let r = pos[j] - pos[i];
-        let r2 = r.norm_squared();
-        let w = weight(r2.sqrt(), re);
-        if w > 0.0 {
-            m += (r * r.transpose()) * (w / r2);
-        }
-    }
+    for_each_pair(i, nbrs, c, among, lc.re, |_, r, d, w| {
+        m += (r * r.transpose()) * (w / (d * d));
+    });
     m * (3.0 / lc.n0)
 }
 
