@@ -1,7 +1,8 @@
-//! `nureru` command line (clap): run, scenarios, scenario show.
+//! `nureru` command line (clap): run, scenarios, scenario show, materials.
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use nureru::models::kitazaki_hata1972 as materials;
 use nureru::run::{self, RunOptions};
 use nureru::scenario::builtin;
 use std::path::PathBuf;
@@ -53,6 +54,16 @@ enum Command {
         #[command(subcommand)]
         action: ScenarioAction,
     },
+    /// Print the materials library: every solid's gamma_s, gamma_sl (eq. 40), Young angle
+    /// (eq. 5), W_a (eq. 28) and W_s (eq. 33) with the chosen liquid.
+    Materials {
+        /// Liquid to wet the solids with.
+        #[arg(long, default_value = "water")]
+        liquid: String,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Subcommand)]
@@ -77,6 +88,15 @@ fn main() -> ExitCode {
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
+        Command::Materials { liquid, json } => {
+            let report = materials::report(&liquid).map_err(|e| anyhow::anyhow!(e))?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&report)?);
+            } else {
+                print!("{}", materials::render_text(&report));
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Scenarios => {
             for (name, text) in builtin::SCENARIOS {
                 let sc = builtin::load(name, &[])?;

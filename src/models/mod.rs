@@ -4,6 +4,8 @@
 //! proposed `natsume` wetting) implement [`SurfaceForce`] and are added to the step's
 //! surface-tension stage (METHOD §9.1 step 2). This version ships none: the stage is empty.
 
+pub mod kitazaki_hata1972;
+
 use crate::kernel::Radii;
 use crate::neighbors::NeighborLists;
 use crate::operators::Cloud;
