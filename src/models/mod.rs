@@ -5,6 +5,7 @@
 //! surface-tension stage (METHOD §9.1 step 2). This version ships none: the stage is empty.
 
 pub mod kitazaki_hata1972;
+pub mod surface_tension;
 
 use crate::kernel::Radii;
 use crate::neighbors::NeighborLists;
