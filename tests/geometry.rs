@@ -334,3 +334,51 @@ closed = true
     let d = min_distance(&fl, &of_kind(&sim, Kind::Dummy), 3.5 * l0);
     assert!((d - 3.0 * l0).abs() < 1e-12 * l0, "{d:e}");
 }
+
+/// The θ/2 measurement (eq. 46, l = contact diameter) on lattice caps. A cap built with its
+/// base on the first liquid layer sits half a spacing above the wall surface, and its
+/// particles reach l0/2 beyond their centres, so the geometric angle of the particle volume
+/// is θ_eff with cos θ_eff = (R cos θ − l0/2) / (R + l0/2); the method must find it to 2°.
+#[test]
+fn half_angle_method_on_lattice_caps() {
+    use nureru::geometry::cap_radius;
+    use nureru::measure::contact_angle_half_deg;
+    let (l0, volume) = (1.0e-4, 2.0944e-9);
+    for theta in [60.0f64, 90.0, 120.0] {
+        let r = cap_radius(volume, theta.to_radians());
+        let eff = ((r * theta.to_radians().cos() - 0.5 * l0) / (r + 0.5 * l0))
+            .acos()
+            .to_degrees();
+        let text = format!(
+            r#"
+name = "cap"
+[numerics]
+l0 = 1.0e-4
+dt = 1.0e-5
+steps = 1
+[fluid]
+material = "water"
+[[geometry]]
+type = "cap"
+base_center = [0.0, 0.0, 0.0]
+contact_angle_deg = {theta}
+volume = 2.0944e-9
+[[geometry]]
+type = "plate"
+center = [0.0, 0.0, -1.0e-4]
+count = [60, 60]
+"#
+        );
+        let sc = nureru::scenario::Scenario::from_toml(&text, "cap").expect("valid");
+        let sim = nureru::step::Simulation::new(sc).expect("geometry");
+        let nf = sim.particles.n_fluid();
+        let got = contact_angle_half_deg(&sim.particles.pos[..nf], -1.0e-4, 1.0e-4).expect("angle");
+        println!(
+            "cap {theta} deg (geometric {eff:.2}): theta/2 method gives {got:.2} deg ({nf} particles)"
+        );
+        assert!(
+            (got - eff).abs() < 2.0,
+            "cap {theta}: measured {got}, geometric {eff}"
+        );
+    }
+}
