@@ -61,6 +61,14 @@ pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
             formula: format!("0.125 l0^2 / nu, nu = {nu:.3e} m^2/s"),
         });
     }
+    if sc.wetting.model != "none" && liquid.surface_tension > 0.0 {
+        let g = liquid.surface_tension;
+        out.push(Limit {
+            name: "capillary",
+            dt_max_s: (liquid.density * n.l0.powi(3) / (2.0 * std::f64::consts::PI * g)).sqrt(),
+            formula: format!("sqrt(rho l0^3 / (2 pi gamma)) (Brackbill), gamma = {g} N/m"),
+        });
+    }
     out
 }
 

@@ -5,6 +5,7 @@
 use crate::free_surface::DirichletTest;
 use crate::geometry;
 use crate::kernel::{Radii, weight};
+use crate::models::surface_tension::kondo2007::KondoForce;
 use crate::models::{SurfaceContext, SurfaceForce};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
 use crate::operators::collision::Collision;
@@ -136,6 +137,7 @@ impl Simulation {
         let particles = Particles::new(&built.fluid, &built.solid);
         let grid = CellGrid::new(built.domain_min, built.domain_max, radii.max());
         let nf = particles.n_fluid();
+        let n_l0 = n.l0;
         let mut sim = Simulation {
             liquid: scenario.liquid(),
             gravity: Vec3::from(n.gravity),
@@ -165,6 +167,15 @@ impl Simulation {
         full.extend_from_slice(&order);
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
+        let w = &sim.scenario.wetting;
+        if w.model == "kondo" {
+            sim.forces.push(Box::new(KondoForce::new(
+                sim.liquid.surface_tension,
+                w.contact_angle_deg,
+                n_l0,
+                w.re_st * n_l0,
+            )));
+        }
         Ok(sim)
     }
 

@@ -59,3 +59,72 @@ fn water_coefficients_match_method_12_2() {
     assert!((PotentialConstants::kondo_c_sl(1.0, 90.0) - 0.5).abs() < 1e-12);
     assert!((PotentialConstants::kondo_c_sl(1.0, 130.0) - 0.179).abs() < 1e-3);
 }
+
+/// On a flat liquid layer the Kondo force pulls the surface particle into the liquid with
+/// C_ll α0 and leaves particles three layers down free of force (METHOD §12.2).
+#[test]
+fn kondo_force_on_a_flat_surface() {
+    use nureru::models::surface_tension::kondo2007::KondoForce;
+    use nureru::operators::Cloud;
+    use nureru::particles::{Kind, Vec3};
+    let re = 3.1 * L0;
+    let mut pos = Vec::new();
+    for k in -7..=0i64 {
+        for j in -5..=5i64 {
+            for i in -5..=5i64 {
+                pos.push(Vec3::new(i as f64, j as f64, k as f64) * L0);
+            }
+        }
+    }
+    let kind = vec![Kind::Fluid; pos.len()];
+    let cloud = Cloud {
+        pos: &pos,
+        kind: &kind,
+    };
+    let nbrs = |i: usize| -> Vec<u32> {
+        (0..pos.len() as u32)
+            .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
+            .collect()
+    };
+    let at = |k: i64| {
+        pos.iter()
+            .position(|p| *p == Vec3::new(0.0, 0.0, k as f64 * L0))
+            .expect("site")
+    };
+    let model = KondoForce::new(0.0728, 90.0, L0, re);
+    let c = PotentialConstants::compute(L0, re);
+    let top = model.force(at(0), &nbrs(at(0)), &cloud);
+    assert!(top.z < 0.0, "points into the liquid: {top:?}");
+    assert!((top.norm() / (model.c_ll * c.alpha0) - 1.0).abs() < 1e-12);
+    assert!(top.x.abs() < 1e-18 && top.y.abs() < 1e-18);
+    let deep = model.force(at(-3), &nbrs(at(-3)), &cloud);
+    assert!(deep.norm() < 1e-3 * top.norm(), "{deep:?}");
+}
+
+/// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
+/// water at l0 = 0.1 mm) and an unknown model is refused with its key.
+#[test]
+fn wetting_scenarios_check_the_capillary_limit() {
+    use nureru::scenario::Scenario;
+    let text = |model: &str, dt: f64| {
+        format!(
+            "name = \"w\"\n[numerics]\nl0 = 1.0e-4\ndt = {dt:e}\nsteps = 1\n[fluid]\nmaterial = \"water\"\n[wetting]\nmodel = \"{model}\"\n[[geometry]]\ntype = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n"
+        )
+    };
+    let err = Scenario::from_toml(&text("potts", 1e-5), "w").expect_err("unknown model");
+    assert_eq!(err.key(), Some("wetting.model"));
+    assert_eq!(err.line(), Some(9));
+    let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
+    let lim = nureru::stability::limits(&sc, 1e-3);
+    let cap = lim
+        .iter()
+        .find(|l| l.name == "capillary")
+        .expect("capillary limit");
+    assert!((cap.dt_max_s - 4.68e-5).abs() < 0.01e-5, "{}", cap.dt_max_s);
+    let sc = Scenario::from_toml(&text("kondo", 6e-5), "w").expect("valid");
+    let msg = nureru::run::prepare(sc, false)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(msg.contains("capillary"), "{msg}");
+}

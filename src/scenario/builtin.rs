@@ -47,8 +47,9 @@ pub fn material(name: &str) -> Option<Material> {
         "water" => Some(Material {
             density: Some(1000.0),
             viscosity: Some(1.0e-3),
+            surface_tension: Some(0.0728),
             source: Some(
-                "METHOD.md §10.1 (paper's Table 2 set-up: rho 1000 kg/m3, mu 1e-3 Pa s)".into(),
+                "METHOD.md §10.1 and §9.2 (rho 1000 kg/m3, mu 1e-3 Pa s, gamma 72.8 mN/m)".into(),
             ),
         }),
         _ => None,

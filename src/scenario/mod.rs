@@ -42,6 +42,9 @@ pub struct Scenario {
     /// Run-time measurements.
     #[serde(default)]
     pub measure: MeasureSpec,
+    /// Surface tension and wettability model.
+    #[serde(default)]
+    pub wetting: WettingSpec,
     /// Where the scenario came from (origin, text), to point errors found later at a line.
     #[serde(skip)]
     pub source: Option<(String, String)>,
@@ -149,6 +152,9 @@ pub struct Material {
     /// Dynamic viscosity [Pa s] (liquids).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub viscosity: Option<f64>,
+    /// Surface tension γ_l [N/m] (liquids).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface_tension: Option<f64>,
     /// Where the values come from.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
@@ -269,6 +275,28 @@ pub struct OutputSpec {
     pub fields: Vec<String>,
 }
 
+/// `[wetting]`: the surface-tension / wettability model of the liquid.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WettingSpec {
+    /// `none` or `kondo` (potential model with a prescribed contact angle, METHOD §5.2).
+    pub model: String,
+    /// Prescribed contact angle [degrees] of the `kondo` model (eq. 6).
+    pub contact_angle_deg: f64,
+    /// Potential radius r_e^st in l0 (METHOD: 3.1); must not exceed `numerics.re_lap`.
+    pub re_st: f64,
+}
+
+impl Default for WettingSpec {
+    fn default() -> Self {
+        Self {
+            model: "none".into(),
+            contact_angle_deg: 90.0,
+            re_st: 3.1,
+        }
+    }
+}
+
 /// `[measure]`.
 #[derive(Debug, Clone, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -362,6 +390,8 @@ pub struct Liquid {
     pub density: f64,
     /// Dynamic viscosity μ [Pa s].
     pub viscosity: f64,
+    /// Surface tension γ_l [N/m] (NaN when not given).
+    pub surface_tension: f64,
 }
 
 impl Scenario {
@@ -403,6 +433,7 @@ impl Scenario {
         Liquid {
             density: m.density.unwrap_or(f64::NAN),
             viscosity: m.viscosity.unwrap_or(f64::NAN),
+            surface_tension: m.surface_tension.unwrap_or(f64::NAN),
         }
     }
 

@@ -121,3 +121,65 @@ impl PotentialConstants {
         cohesive_sum(&below, l0, re).norm() / self.alpha0
     }
 }
+
+/// Kondo's potential-force surface tension with a prescribed contact angle, METHOD §5.2
+/// (the paper's baseline): on every liquid particle
+/// `F_i = C_ll Σ_{liquid j} g e_ij + C_sl Σ_{solid j} g e_ij` (eqs. 6–8 with (I4)), in N; the
+/// acceleration is `F_i / (ρ l0³)`.
+#[derive(Debug, Clone, Copy)]
+pub struct KondoForce {
+    /// Liquid–liquid coefficient C_ll [N/m²] (L10).
+    pub c_ll: f64,
+    /// Solid–liquid coefficient C_sl [N/m²] (eq. 6).
+    pub c_sl: f64,
+    /// Particle spacing [m].
+    pub l0: f64,
+    /// Potential radius r_e^st [m].
+    pub re: f64,
+}
+
+impl KondoForce {
+    /// Coefficients for surface tension `gamma_l` [N/m] and prescribed angle `theta_deg`.
+    pub fn new(gamma_l: f64, theta_deg: f64, l0: f64, re: f64) -> Self {
+        let c = PotentialConstants::compute(l0, re);
+        let c_ll = c.kondo_c_ll(gamma_l, l0);
+        Self {
+            c_ll,
+            c_sl: PotentialConstants::kondo_c_sl(c_ll, theta_deg),
+            l0,
+            re,
+        }
+    }
+
+    /// Force [N] on liquid particle i from its neighbours `nbrs` (any kind).
+    pub fn force(&self, i: usize, nbrs: &[u32], c: &crate::operators::Cloud) -> Vec3 {
+        let mut f = Vec3::zeros();
+        for &j in nbrs {
+            let j = j as usize;
+            let r = c.pos[j] - c.pos[i];
+            let d = r.norm();
+            let k = if c.kind[j] == crate::particles::Kind::Fluid {
+                self.c_ll
+            } else {
+                self.c_sl
+            };
+            f += r * (k * g(d, self.l0, self.re) / d);
+        }
+        f
+    }
+}
+
+impl crate::models::SurfaceForce for KondoForce {
+    fn name(&self) -> &'static str {
+        "kondo"
+    }
+
+    fn accumulate(&self, ctx: &crate::models::SurfaceContext, acc: &mut [Vec3]) {
+        use rayon::prelude::*;
+        let mass = ctx.rho * self.l0.powi(3);
+        acc[..ctx.n_fluid]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, a)| *a += self.force(i, ctx.nl.all(i), &ctx.cloud) / mass);
+    }
+}
