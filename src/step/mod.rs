@@ -19,79 +19,8 @@ use crate::scenario::{Liquid, Scenario};
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// Why a step failed.
-#[derive(Debug, thiserror::Error)]
-pub enum SimError {
-    /// NaN or exploding velocity; the state was restored to the start of the step.
-    #[error("diverged at step {step} (t = {time:.6e} s): particle id {particle} {reason}")]
-    Diverged {
-        /// Step that failed.
-        step: u64,
-        /// Simulated time at its start.
-        time: f64,
-        /// Persistent id of the first offending particle.
-        particle: u32,
-        /// What was wrong.
-        reason: String,
-    },
-    /// Every fluid particle has left the domain.
-    #[error("no fluid particle left in the domain at step {0}")]
-    NoFluid(u64),
-}
-
-/// Timings [ms] and solver figures of the last step.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct StepStats {
-    /// Neighbour search (incl. re-sort).
-    pub neighbours_ms: f64,
-    /// Explicit terms: number density, surface forces, viscosity, predictor, free surface.
-    pub explicit_ms: f64,
-    /// PPE assembly (divergence, rows, matrix).
-    pub assembly_ms: f64,
-    /// PPE solve.
-    pub solve_ms: f64,
-    /// Pressure correction and diagnostics.
-    pub correction_ms: f64,
-    /// PCG iterations.
-    pub ppe_iterations: u32,
-    /// Final PCG relative residual.
-    pub ppe_residual: f64,
-    /// PPE unknowns.
-    pub ppe_rows: usize,
-    /// Non-zeros of the PPE matrix.
-    pub ppe_nnz: usize,
-    /// Dirichlet (free-surface) particles.
-    pub dirichlet: usize,
-    /// Fluid particles removed for leaving the domain in this step.
-    pub removed: usize,
-}
-
-impl StepStats {
-    /// Total wall time of the step [ms].
-    pub fn total_ms(&self) -> f64 {
-        self.neighbours_ms
-            + self.explicit_ms
-            + self.assembly_ms
-            + self.solve_ms
-            + self.correction_ms
-    }
-}
-
-/// Inputs of the PPE assembly (see [`Simulation::prepare_ppe`]).
-pub struct PpeInputs {
-    n_k: Vec<f64>,
-    dirichlet: Vec<bool>,
-}
-
-/// A pressure system `A x = b` with its warm-start guess.
-pub struct PpeSystem {
-    /// Matrix.
-    pub a: crate::pressure::csr::Csr,
-    /// Right-hand side.
-    pub b: Vec<f64>,
-    /// Warm start (pressures of the previous step).
-    pub x0: Vec<f64>,
-}
+mod stats;
+pub use stats::{PpeInputs, PpeSystem, SimError, StepStats};
 
 /// A running simulation.
 pub struct Simulation {
