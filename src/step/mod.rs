@@ -153,17 +153,18 @@ impl Simulation {
     pub fn step(&mut self) -> Result<StepStats, SimError> {
         let dt = self.scenario.numerics.dt;
         let nf = self.particles.n_fluid();
+        let mut st = StepStats::default();
+
+        // 1. Neighbour search at r^k (it may re-sort the fluid, so the state that a
+        // divergence restores is saved after it).
+        let t = Instant::now();
+        self.search_neighbours();
+        st.neighbours_ms = ms(t);
         let saved = (
             self.particles.pos[..nf].to_vec(),
             self.particles.vel[..nf].to_vec(),
             self.particles.press.clone(),
         );
-        let mut st = StepStats::default();
-
-        // 1. Neighbour search at r^k.
-        let t = Instant::now();
-        self.search_neighbours();
-        st.neighbours_ms = ms(t);
 
         // 2.–4. Explicit stage.
         let t = Instant::now();
