@@ -2,7 +2,7 @@
 //!
 //! The surface-tension / wetting models (Kondo 2007 potential, Ishii–Sugii 2012, the
 //! proposed `natsume` wetting) implement [`SurfaceForce`] and are added to the step's
-//! surface-tension stage (METHOD §9.1 step 2). This version ships none: the stage is empty.
+//! surface-tension stage (METHOD §9.1 step 2).
 
 pub mod kitazaki_hata1972;
 pub mod surface_tension;
@@ -33,5 +33,65 @@ pub trait SurfaceForce: Send + Sync {
     /// Model name as selected in a scenario.
     fn name(&self) -> &'static str;
     /// Add the acceleration F^surf_i / ρ of every fluid particle i to `acc[i]`.
-    fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]);
+    fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport;
+}
+
+/// What a surface-force model found this step, per fluid particle (empty vectors when the
+/// model does not classify).
+#[derive(Debug, Clone, Default)]
+pub struct SurfaceReport {
+    /// Wetting class (METHOD §7.2).
+    pub class: Vec<surface_tension::classify::WetClass>,
+    /// α/α0 = |F^l|/|F^l|^flat (eqs. 23, 39).
+    pub alpha_ratio: Vec<f64>,
+    /// Inner particles whose predicted velocity is the wall's (V-pred, METHOD A12).
+    pub pinned: Vec<bool>,
+    /// Particles whose `<sin φ>` of eq. (37) was clamped.
+    pub clamped: usize,
+}
+
+/// The surface-force models a scenario's `[wetting]` selects (none, `kondo` or `natsume`).
+/// Errors name the scenario key.
+pub fn from_scenario(
+    sc: &crate::scenario::Scenario,
+    radii: &Radii,
+) -> Result<Vec<Box<dyn SurfaceForce>>, (String, String)> {
+    use surface_tension::{classify::Classifier, kondo2007::KondoForce, natsume2022};
+    let Some(res) = sc.resolve_wetting()? else {
+        return Ok(Vec::new());
+    };
+    let (w, l0) = (&sc.wetting, radii.l0);
+    Ok(match w.model.as_str() {
+        "kondo" => vec![Box::new(KondoForce::new(
+            res.gamma_l,
+            res.kondo_angle_deg.unwrap_or(90.0),
+            l0,
+            w.re_st * l0,
+        ))],
+        "natsume" => {
+            let classifier = Classifier {
+                l0,
+                re_st: w.re_st * l0,
+                alpha0: f64::NAN,
+                eta: w.eta,
+                beta1: w.beta1,
+                beta2: w.beta2,
+                marrone_h: w.marrone_h * l0,
+                r_wn: w.r_wn * l0,
+                r_pin: w.r_pin * l0,
+            };
+            let energies = natsume2022::Energies {
+                gamma_l: res.gamma_l,
+                gamma_s: res.gamma_s,
+                gamma_sl: res.gamma_sl,
+            };
+            vec![Box::new(natsume2022::NatsumeForce::new(
+                classifier,
+                energies,
+                w.calibrate,
+                w.heaviside_width,
+            ))]
+        }
+        _ => Vec::new(),
+    })
 }

@@ -322,6 +322,12 @@ impl Frames {
         let fs: Vec<i32> = (0..nf)
             .map(|i| sim.free_surface.get(i).copied().unwrap_or(false) as i32)
             .collect();
+        let class: Vec<i32> = (0..nf)
+            .map(|i| sim.surface.class.get(i).map_or(-1, |c| c.code()))
+            .collect();
+        let alpha: Vec<f64> = (0..nf)
+            .map(|i| sim.surface.alpha_ratio.get(i).copied().unwrap_or(f64::NAN))
+            .collect();
         let mut fields = Vec::new();
         for f in &self.fields {
             let data = match f.as_str() {
@@ -331,6 +337,8 @@ impl Frames {
                 "free_surface" => vtu::FieldData::Int(&fs),
                 "kind" => vtu::FieldData::Int(&kind),
                 "id" => vtu::FieldData::Int(&id),
+                "wetting_class" if !sim.surface.class.is_empty() => vtu::FieldData::Int(&class),
+                "alpha_ratio" if !sim.surface.class.is_empty() => vtu::FieldData::Scalar(&alpha),
                 _ => continue,
             };
             fields.push(vtu::Field {

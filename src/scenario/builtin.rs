@@ -41,17 +41,17 @@ pub fn load(name_or_path: &str, overrides: &[String]) -> Result<Scenario, Scenar
     }
 }
 
-/// Built-in materials (liquids for now; METHOD §10.1 Table 2 water).
+/// Built-in materials: the liquids of the Kitazaki–Hata library (`nureru materials`), with
+/// γ_l the sum of their components.
 pub fn material(name: &str) -> Option<Material> {
-    match name {
-        "water" => Some(Material {
-            density: Some(1000.0),
-            viscosity: Some(1.0e-3),
-            surface_tension: Some(0.0728),
-            source: Some(
-                "METHOD.md §10.1 and §9.2 (rho 1000 kg/m3, mu 1e-3 Pa s, gamma 72.8 mN/m)".into(),
-            ),
-        }),
-        _ => None,
-    }
+    let m = crate::models::kitazaki_hata1972::find(name)?;
+    m.density?;
+    let e = m.energy;
+    Some(Material {
+        density: m.density,
+        viscosity: m.viscosity,
+        surface_tension: Some(e.total() * 1e-3),
+        surface_energy: Some([e.dispersion * 1e-3, e.dipole * 1e-3, e.hydrogen * 1e-3]),
+        source: Some(m.source.to_string()),
+    })
 }

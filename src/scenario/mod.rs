@@ -6,11 +6,13 @@
 pub mod builtin;
 pub mod error;
 mod validate;
+pub mod wetting;
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 pub use error::ScenarioError;
+pub use wetting::{ResolvedWetting, WettingSpec};
 
 /// A whole scenario file.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -155,6 +157,10 @@ pub struct Material {
     /// Surface tension γ_l [N/m] (liquids).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface_tension: Option<f64>,
+    /// Kitazaki–Hata components [dispersion, dipole, hydrogen bond] of the surface free
+    /// energy [N/m] (METHOD eq. 40); solids need them for the wetting models.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface_energy: Option<[f64; 3]>,
     /// Where the values come from.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
@@ -275,28 +281,6 @@ pub struct OutputSpec {
     pub fields: Vec<String>,
 }
 
-/// `[wetting]`: the surface-tension / wettability model of the liquid.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct WettingSpec {
-    /// `none` or `kondo` (potential model with a prescribed contact angle, METHOD §5.2).
-    pub model: String,
-    /// Prescribed contact angle [degrees] of the `kondo` model (eq. 6).
-    pub contact_angle_deg: f64,
-    /// Potential radius r_e^st in l0 (METHOD: 3.1); must not exceed `numerics.re_lap`.
-    pub re_st: f64,
-}
-
-impl Default for WettingSpec {
-    fn default() -> Self {
-        Self {
-            model: "none".into(),
-            contact_angle_deg: 90.0,
-            re_st: 3.1,
-        }
-    }
-}
-
 /// `[measure]`.
 #[derive(Debug, Clone, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -313,6 +297,8 @@ pub const FIELD_NAMES: &[&str] = &[
     "free_surface",
     "kind",
     "id",
+    "wetting_class",
+    "alpha_ratio",
 ];
 
 fn d_re_grad() -> f64 {

@@ -169,43 +169,7 @@ pub fn validate(sc: &Scenario) -> Check {
         ));
     }
 
-    let w = &sc.wetting;
-    match w.model.as_str() {
-        "none" => {}
-        "kondo" => {
-            if !(w.contact_angle_deg > 0.0 && w.contact_angle_deg < 180.0) {
-                return Err((
-                    "wetting.contact_angle_deg".into(),
-                    format!("must be in (0, 180) degrees, got {}", w.contact_angle_deg),
-                ));
-            }
-            if !(w.re_st > 1.0 && w.re_st <= n.re_lap.max(n.re_grad).max(n.re_nd)) {
-                return Err((
-                    "wetting.re_st".into(),
-                    format!(
-                        "must be in (1, largest radius {}] l0, got {}",
-                        n.re_lap.max(n.re_grad).max(n.re_nd),
-                        w.re_st
-                    ),
-                ));
-            }
-            if !liquid
-                .surface_tension
-                .is_some_and(|g| g > 0.0 && g.is_finite())
-            {
-                return Err((
-                    format!("materials.{}.surface_tension", sc.fluid.material),
-                    "the wetting model needs the liquid's surface tension > 0 [N/m]".into(),
-                ));
-            }
-        }
-        other => {
-            return Err((
-                "wetting.model".into(),
-                format!("unknown model `{other}`; known: none, kondo"),
-            ));
-        }
-    }
+    super::wetting::validate(sc, n.re_lap.max(n.re_grad).max(n.re_nd))?;
     if sc.geometry.is_empty() {
         return Err((
             "geometry".into(),

@@ -5,8 +5,7 @@
 use crate::free_surface::DirichletTest;
 use crate::geometry;
 use crate::kernel::{Radii, weight};
-use crate::models::surface_tension::kondo2007::KondoForce;
-use crate::models::{SurfaceContext, SurfaceForce};
+use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
 use crate::operators::collision::Collision;
 use crate::operators::monaghan2000::Repulsion;
@@ -46,6 +45,8 @@ pub struct Simulation {
     pub free_surface: Vec<bool>,
     /// Surface-tension stage models.
     pub forces: Vec<Box<dyn SurfaceForce>>,
+    /// What the surface-tension stage found at r^k of the last step (wetting classes, α/α0).
+    pub surface: SurfaceReport,
     /// Kinds as seen by the pressure operators this step: walls without a PPE row are dummy.
     pressure_kind: Vec<Kind>,
     gravity: Vec3,
@@ -66,7 +67,6 @@ impl Simulation {
         let particles = Particles::new(&built.fluid, &built.solid);
         let grid = CellGrid::new(built.domain_min, built.domain_max, radii.max());
         let nf = particles.n_fluid();
-        let n_l0 = n.l0;
         let mut sim = Simulation {
             liquid: scenario.liquid(),
             gravity: Vec3::from(n.gravity),
@@ -77,6 +77,7 @@ impl Simulation {
             number_density: vec![0.0; particles.len()],
             free_surface: vec![false; particles.len()],
             forces: Vec::new(),
+            surface: SurfaceReport::default(),
             pressure_kind: Vec::new(),
             solid_bins: Bins::default(),
             domain: (built.domain_min, built.domain_max),
@@ -96,15 +97,7 @@ impl Simulation {
         full.extend_from_slice(&order);
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
-        let w = &sim.scenario.wetting;
-        if w.model == "kondo" {
-            sim.forces.push(Box::new(KondoForce::new(
-                sim.liquid.surface_tension,
-                w.contact_angle_deg,
-                n_l0,
-                w.re_st * n_l0,
-            )));
-        }
+        sim.forces = crate::models::from_scenario(&sim.scenario, &sim.radii)?;
         Ok(sim)
     }
 
@@ -277,7 +270,8 @@ impl Simulation {
     }
 
     /// Step 2: surface-tension stage (explicit, at r^k); accelerations per fluid particle.
-    fn surface_accelerations(&self) -> Vec<Vec3> {
+    /// The models' classification is kept in `self.surface`.
+    fn surface_accelerations(&mut self) -> Vec<Vec3> {
         let mut acc = vec![Vec3::zeros(); self.particles.n_fluid()];
         let ctx = SurfaceContext {
             cloud: self.cloud(),
@@ -287,21 +281,34 @@ impl Simulation {
             n_fluid: self.particles.n_fluid(),
             rho: self.liquid.density,
         };
+        let mut report = SurfaceReport::default();
         for f in &self.forces {
-            f.accumulate(&ctx, &mut acc);
+            let r = f.accumulate(&ctx, &mut acc);
+            if !r.class.is_empty() {
+                report = SurfaceReport {
+                    clamped: report.clamped + r.clamped,
+                    ..r
+                };
+            }
         }
+        self.surface = report;
         acc
     }
 
-    /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`.
+    /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`; pinned
+    /// inner particles get the wall's velocity (0, fixed plate) instead (V-pred, METHOD A12).
     fn predict(&mut self, acc: &[Vec3], dt: f64) {
         let nf = self.particles.n_fluid();
         let nu = self.liquid.viscosity / self.liquid.density;
         let (c, nl, lap, g) = (self.cloud(), &self.nl, &self.radii.lap, self.gravity);
         let vel = &self.particles.vel;
+        let pinned = &self.surface.pinned;
         let u_star: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
+                if pinned.get(i).copied().unwrap_or(false) {
+                    return Vec3::zeros();
+                }
                 vel[i] + (ko::laplacian_vec(i, nl.all(i), &c, vel, lap) * nu + g + acc[i]) * dt
             })
             .collect();
@@ -560,6 +567,7 @@ impl Simulation {
             .map(|i| i >= out.len() || !out[i])
             .collect();
         let removed = self.particles.remove_fluid(&out);
+        self.surface = SurfaceReport::default();
         let (nf, n) = (self.particles.n_fluid(), self.particles.len());
         self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
         let filt = |v: &mut Vec<f64>| {

@@ -174,12 +174,17 @@ impl crate::models::SurfaceForce for KondoForce {
         "kondo"
     }
 
-    fn accumulate(&self, ctx: &crate::models::SurfaceContext, acc: &mut [Vec3]) {
+    fn accumulate(
+        &self,
+        ctx: &crate::models::SurfaceContext,
+        acc: &mut [Vec3],
+    ) -> crate::models::SurfaceReport {
         use rayon::prelude::*;
         let mass = ctx.rho * self.l0.powi(3);
         acc[..ctx.n_fluid]
             .par_iter_mut()
             .enumerate()
             .for_each(|(i, a)| *a += self.force(i, ctx.nl.all(i), &ctx.cloud) / mass);
+        crate::models::SurfaceReport::default()
     }
 }

@@ -1,4 +1,8 @@
-//! Surface-tension models (METHOD §5, §7). This version has the inter-particle potential of
-//! Kondo et al. (2007) and its lattice constants; the forces and the wetting models follow.
+//! Surface-tension models (METHOD §5, §7): the inter-particle potential of Kondo et al.
+//! (2007) and its lattice constants, the surface-tension free-surface detection and wetting
+//! classification, the Ishii–Sugii (2012) force and the proposed `natsume` wetting model.
 
+pub mod classify;
+pub mod ishii_sugii2012;
 pub mod kondo2007;
+pub mod natsume2022;

@@ -1,0 +1,58 @@
+//! Ishii & Sugii (2012) surface-tension force, METHOD eq. (37):
+//! `F_i^surf = S_i (d/V0) [1 / ((1/N) Σ_j sin φ_ij) − 1] F_i`,
+//! with the readings of METHOD §7.6 (A15, A16): φ_ij is the angle between n_i^in and the
+//! direction e_ij to neighbour j, the sum runs over the N free-surface liquid neighbours
+//! within r_e^st, `S_i = sign(Σ_j (r_j − r_i)·n_i^in)` (+1 convex, +1 when the sum is 0),
+//! V0 = l0³ and `<sin φ>` is clamped at 0.5 (bracket ≤ 1), the clamped particles counted.
+
+use crate::particles::Vec3;
+
+/// Lower clamp of `<sin φ>` (METHOD §7.6: pinching necks, touching drops).
+pub const MIN_MEAN_SIN: f64 = 0.5;
+
+/// The scalar factor of eq. (37) for one surface particle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Curvature {
+    /// `S_i (d/V0) (1/<sin φ> − 1)` [1/m³]; multiply by F_i [N] for a force per volume.
+    pub factor: f64,
+    /// `<sin φ>` before the clamp (1 on a flat surface); NaN without surface neighbours.
+    pub mean_sin: f64,
+    /// Whether the clamp acted.
+    pub clamped: bool,
+}
+
+/// Eq. (37) factor of particle i at `p` with inward normal `n_in`, from the positions of its
+/// free-surface liquid neighbours within r_e^st (`surface_nbrs`); `l0` the spacing.
+pub fn curvature(
+    p: &Vec3,
+    n_in: &Vec3,
+    surface_nbrs: impl Iterator<Item = Vec3>,
+    l0: f64,
+) -> Curvature {
+    let (mut sum_sin, mut side, mut n) = (0.0, 0.0, 0usize);
+    for q in surface_nbrs {
+        let r = q - p;
+        let d = r.norm();
+        if d == 0.0 {
+            continue;
+        }
+        sum_sin += n_in.cross(&(r / d)).norm();
+        side += r.dot(n_in);
+        n += 1;
+    }
+    if n == 0 {
+        return Curvature {
+            factor: 0.0,
+            mean_sin: f64::NAN,
+            clamped: false,
+        };
+    }
+    let mean_sin = sum_sin / n as f64;
+    let clamped = mean_sin < MIN_MEAN_SIN;
+    let s = if side < 0.0 { -1.0 } else { 1.0 };
+    Curvature {
+        factor: s * 3.0 / l0.powi(3) * (1.0 / mean_sin.max(MIN_MEAN_SIN) - 1.0),
+        mean_sin,
+        clamped,
+    }
+}

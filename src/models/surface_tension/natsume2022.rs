@@ -1,0 +1,238 @@
+//! The proposed wettability model of Natsume, Oishi, Oshima & Mukai (the paper METHOD.md
+//! implements; about 2021–22), model name `natsume`: adhesional wetting (eqs. 28–32),
+//! spreading wetting (33–35), the approximate Heaviside on α/α0 (38–39, I8), their
+//! combination (36), inserted into the Ishii–Sugii force (37). METHOD §7, §9.1 step 2.
+//!
+//! Readings (METHOD register): A1/I4 cohesive orientation; A9 F^l over liquid neighbours,
+//! F^s and F^sl over solid neighbours; A10 wall normal by (I7); A11 r_wn = 3.1 l0; A12
+//! V-pred pinning with its own radius r_pin; A13/A14 x = α/α0 − Dx/2, H = 0 for α ≥ Dx α0;
+//! A15/A16 eq. (37) as in [`super::ishii_sugii2012`]; A17 C^k = γ_k/(l0 (T_n − T_e)) (I9).
+//! The optional calibration factor k_cal of METHOD §12.4 multiplies every C^k; it is measured
+//! once on the reference lattice sphere by [`calibration_factor`], never per scenario.
+
+use super::classify::{Classifier, Local, WetClass};
+use super::ishii_sugii2012::curvature;
+use super::kondo2007::PotentialConstants;
+use crate::kernel::LatticeConstants;
+use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
+use crate::operators::Cloud;
+use crate::particles::{Kind, Vec3};
+use rayon::prelude::*;
+
+/// Approximate Heaviside of eq. (38) on x = α/α0 − Dx/2 (I8): 1 below −Dx/2, 0 above Dx/2.
+pub fn heaviside(alpha_ratio: f64, dx: f64) -> f64 {
+    let x = alpha_ratio - 0.5 * dx;
+    if x < -0.5 * dx {
+        1.0
+    } else if x > 0.5 * dx {
+        0.0
+    } else {
+        1.0 - 0.5
+            * ((2.0 * x + dx) / dx
+                + (2.0 * std::f64::consts::PI * x / dx).sin() / std::f64::consts::PI)
+    }
+}
+
+/// Surface free energies the model needs [N/m].
+#[derive(Debug, Clone, Copy)]
+pub struct Energies {
+    /// γ_l of the liquid.
+    pub gamma_l: f64,
+    /// γ_s of the solid.
+    pub gamma_s: f64,
+    /// γ_sl of the interface, eq. (40).
+    pub gamma_sl: f64,
+}
+
+/// The `natsume` surface force.
+#[derive(Debug, Clone, Copy)]
+pub struct NatsumeForce {
+    /// Detection and classification parameters.
+    pub classifier: Classifier,
+    /// Surface free energies.
+    pub energies: Energies,
+    /// K = k_cal / (l0 (T_n − T_e)) [1/m], so that C^k = K γ_k (eq. 41 with I9).
+    pub k: f64,
+    /// Calibration factor applied (1 = the paper's literal scale).
+    pub k_cal: f64,
+    /// Dx of eq. (38) (0.75).
+    pub heaviside_width: f64,
+}
+
+impl NatsumeForce {
+    /// Model for spacing `l0` with the given classifier (its α0 is recomputed on the lattice).
+    pub fn new(mut classifier: Classifier, energies: Energies, calibrate: bool, dx: f64) -> Self {
+        let l0 = classifier.l0;
+        let pc = PotentialConstants::compute(l0, classifier.re_st);
+        classifier.alpha0 = pc.alpha0;
+        let k_cal = if calibrate {
+            calibration_factor(&classifier)
+        } else {
+            1.0
+        };
+        Self {
+            classifier,
+            energies,
+            k: k_cal / (l0 * (pc.t_n - pc.t_e)),
+            k_cal,
+            heaviside_width: dx,
+        }
+    }
+
+    /// F_i of a wetting-target particle, eq. (36): `F^an − H F^e` [N].
+    pub fn target_force(&self, loc: &Local) -> Vec3 {
+        let e = &self.energies;
+        let f_s = loc.s_w * (self.k * e.gamma_s); // eq. (31), k = s
+        let f_sl = loc.s_w * (self.k * e.gamma_sl); // eq. (31), k = sl
+        let f_l = loc.s_l * (self.k * e.gamma_l); // eq. (31), k = l
+        let f_a = f_s + f_l - f_sl; // eq. (30)
+        let f_an = loc.n_wall * f_a.dot(&loc.n_wall); // eq. (32)
+        let f_e = f_s - f_l - f_sl; // eq. (35)
+        let h = heaviside(
+            loc.alpha_ratio(self.classifier.alpha0),
+            self.heaviside_width,
+        );
+        f_an - f_e * h // eq. (36)
+    }
+
+    /// F_i that enters eq. (37): eq. (36) for targets, F^l for outer particles, else none.
+    pub fn potential_force(&self, loc: &Local) -> Option<Vec3> {
+        match loc.class {
+            WetClass::Target => Some(self.target_force(loc)),
+            WetClass::Outer => Some(loc.s_l * (self.k * self.energies.gamma_l)),
+            _ => None,
+        }
+    }
+
+    /// F^surf_i [N/m³] of every liquid particle from the classification `locals`, and the
+    /// number of clamped particles.
+    pub fn surface_forces<'a>(
+        &self,
+        locals: &[Local],
+        all: impl Fn(usize) -> &'a [u32] + Sync,
+        c: &Cloud,
+    ) -> (Vec<Vec3>, usize) {
+        let (l0, re) = (self.classifier.l0, self.classifier.re_st);
+        let out: Vec<(Vec3, bool)> = (0..locals.len())
+            .into_par_iter()
+            .map(|i| {
+                let Some(f) = self.potential_force(&locals[i]) else {
+                    return (Vec3::zeros(), false);
+                };
+                let p = c.pos[i];
+                let nbrs = all(i).iter().map(|&j| j as usize).filter(|&j| {
+                    j < locals.len()
+                        && j != i
+                        && locals[j].class.is_surface()
+                        && (c.pos[j] - p).norm() <= re
+                });
+                let k = curvature(&p, &locals[i].n_in(), nbrs.map(|j| c.pos[j]), l0);
+                (f * k.factor, k.clamped)
+            })
+            .collect();
+        let clamped = out.iter().filter(|o| o.1).count();
+        (out.into_iter().map(|o| o.0).collect(), clamped)
+    }
+}
+
+impl SurfaceForce for NatsumeForce {
+    fn name(&self) -> &'static str {
+        "natsume"
+    }
+
+    fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport {
+        let (nl, nf) = (ctx.nl, ctx.n_fluid);
+        let locals = self.classifier.classify_all(
+            nf,
+            |i| nl.all(i),
+            |i| nl.near(i),
+            &ctx.cloud,
+            &ctx.radii.grad,
+        );
+        let (f, clamped) = self.surface_forces(&locals, |i| nl.all(i), &ctx.cloud);
+        for (a, f) in acc.iter_mut().zip(&f) {
+            *a += f / ctx.rho;
+        }
+        SurfaceReport {
+            class: locals.iter().map(|l| l.class).collect(),
+            alpha_ratio: locals
+                .iter()
+                .map(|l| l.alpha_ratio(self.classifier.alpha0))
+                .collect(),
+            pinned: locals.iter().map(|l| l.pinned).collect(),
+            clamped,
+        }
+    }
+}
+
+/// Radius of the reference lattice sphere of METHOD §12.4, in l0.
+pub const REFERENCE_SPHERE_RADIUS: f64 = 10.0;
+
+/// k_cal = 2γ_l / (R p_eff) on the reference lattice sphere (lattice points with |x| < 10 l0,
+/// no wall, static), with `p_eff = Σ_surface (F^surf_i · n^in_i) V0 / (4π R²)` and R the
+/// volume-equivalent radius (METHOD §7.6, §12.4). A pure lattice number: it does not depend
+/// on l0 or γ_l, only on the detection parameters.
+pub fn calibration_factor(classifier: &Classifier) -> f64 {
+    let mut cl = *classifier;
+    let l0 = 1.0;
+    let scale = 1.0 / classifier.l0;
+    cl.l0 = l0;
+    cl.re_st *= scale;
+    cl.marrone_h *= scale;
+    cl.r_wn *= scale;
+    cl.r_pin *= scale;
+    cl.alpha0 = PotentialConstants::compute(l0, cl.re_st).alpha0;
+    let n = REFERENCE_SPHERE_RADIUS as i64;
+    let mut pos = Vec::new();
+    for k in -n..=n {
+        for j in -n..=n {
+            for i in -n..=n {
+                let p = Vec3::new(i as f64, j as f64, k as f64);
+                if p.norm() < REFERENCE_SPHERE_RADIUS {
+                    pos.push(p);
+                }
+            }
+        }
+    }
+    let kind = vec![Kind::Fluid; pos.len()];
+    let c = Cloud {
+        pos: &pos,
+        kind: &kind,
+    };
+    let grad = LatticeConstants::compute(l0, 2.1);
+    let lists = |re: f64| -> Vec<Vec<u32>> {
+        (0..pos.len())
+            .into_par_iter()
+            .map(|i| {
+                (0..pos.len() as u32)
+                    .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
+                    .collect()
+            })
+            .collect()
+    };
+    let (all, near) = (lists(cl.re_st.max(3.1)), lists(2.1));
+    let locals = cl.classify_all(pos.len(), |i| &all[i], |i| &near[i], &c, &grad);
+    let model = NatsumeForce {
+        classifier: cl,
+        energies: Energies {
+            gamma_l: 1.0,
+            gamma_s: 0.0,
+            gamma_sl: 0.0,
+        },
+        k: 1.0
+            / (l0 * {
+                let pc = PotentialConstants::compute(l0, cl.re_st);
+                pc.t_n - pc.t_e
+            }),
+        k_cal: 1.0,
+        heaviside_width: 0.75,
+    };
+    let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);
+    let r_eq = (3.0 * pos.len() as f64 / (4.0 * std::f64::consts::PI)).cbrt();
+    let push: f64 = (0..pos.len())
+        .filter(|&i| locals[i].class.is_surface())
+        .map(|i| f[i].dot(&locals[i].n_in()))
+        .sum();
+    let p_eff = push / (4.0 * std::f64::consts::PI * r_eq * r_eq);
+    2.0 / (r_eq * p_eff)
+}

@@ -1,0 +1,250 @@
+//! `[wetting]`: which surface-tension / wettability model acts on the liquid, the solid it
+//! wets, and the detection parameters of METHOD §7.1–§7.2 (defaults from METHOD §9.2).
+
+use super::Scenario;
+use crate::models::kitazaki_hata1972::{self as kh, SurfaceEnergy};
+use serde::{Deserialize, Serialize};
+
+/// Known model names.
+pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
+
+/// `[wetting]`.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WettingSpec {
+    /// `none`, `kondo` (prescribed angle, METHOD §5.2) or `natsume` (the paper's model, §7).
+    pub model: String,
+    /// The solid the liquid wets: a `[materials.NAME]` with `surface_energy`, or a library
+    /// solid (`nureru materials`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub solid: Option<String>,
+    /// Instead of `solid`: the purely dispersive synthetic solid of METHOD §12.6 whose Young
+    /// angle with the liquid is this [degrees].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub young_angle_deg: Option<f64>,
+    /// `kondo` only: prescribed contact angle [degrees] of eq. (6); default: the solid's
+    /// Young angle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_angle_deg: Option<f64>,
+    /// Potential radius r_e^st [l0] (3.1); at most the largest neighbour radius.
+    pub re_st: f64,
+    /// η of eq. (23) (0.2).
+    pub eta: f64,
+    /// β1 of the eigenvalue test (0.2).
+    pub beta1: f64,
+    /// β2 of the eigenvalue test (0.8).
+    pub beta2: f64,
+    /// Marrone scan radius h [l0] (1.05).
+    pub marrone_h: f64,
+    /// Wall-neighbour radius r_wn [l0] (3.1, METHOD A11).
+    pub r_wn: f64,
+    /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred, METHOD
+    /// A12); 0 switches pinning off.
+    pub r_pin: f64,
+    /// Width Dx of the Heaviside of eq. (38) (0.75, I8).
+    pub heaviside_width: f64,
+    /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
+    /// drop shows the physical Laplace pressure (false: the paper's literal scale).
+    pub calibrate: bool,
+}
+
+impl Default for WettingSpec {
+    fn default() -> Self {
+        Self {
+            model: "none".into(),
+            solid: None,
+            young_angle_deg: None,
+            contact_angle_deg: None,
+            re_st: 3.1,
+            eta: 0.2,
+            beta1: 0.2,
+            beta2: 0.8,
+            marrone_h: 1.05,
+            r_wn: 3.1,
+            r_pin: 1.5,
+            heaviside_width: 0.75,
+            calibrate: true,
+        }
+    }
+}
+
+/// The surface energies a wetting run uses, resolved from the scenario [N/m].
+#[derive(Debug, Clone, Copy)]
+pub struct ResolvedWetting {
+    /// γ_l (the liquid's `surface_tension`).
+    pub gamma_l: f64,
+    /// γ_s of the solid (NaN when only `kondo.contact_angle_deg` is known).
+    pub gamma_s: f64,
+    /// γ_sl from eq. (40) (NaN as above).
+    pub gamma_sl: f64,
+    /// Young angle of eq. (5) [degrees]; None for complete / non-wetting or unknown solids.
+    pub young_angle_deg: Option<f64>,
+    /// Angle the `kondo` model prescribes [degrees].
+    pub kondo_angle_deg: Option<f64>,
+}
+
+type Check<T> = Result<T, (String, String)>;
+
+/// Components [N/m] → library units [mJ/m²].
+fn energy_of(c: [f64; 3]) -> SurfaceEnergy {
+    SurfaceEnergy::new(c[0] * 1e3, c[1] * 1e3, c[2] * 1e3)
+}
+
+impl Scenario {
+    /// Surface energy components of a material: the scenario's `surface_energy`, else the
+    /// library's (in mJ/m²).
+    fn surface_energy(&self, name: &str) -> Option<SurfaceEnergy> {
+        match self.materials.get(name).and_then(|m| m.surface_energy) {
+            Some(c) => Some(energy_of(c)),
+            None => kh::find(name).map(|m| m.energy),
+        }
+    }
+
+    /// Resolve the wetting energies (None for `model = "none"`); errors name the key.
+    pub fn resolve_wetting(&self) -> Check<Option<ResolvedWetting>> {
+        let w = &self.wetting;
+        if w.model == "none" {
+            return Ok(None);
+        }
+        let gamma_l = self.liquid().surface_tension;
+        let liquid_key = format!("materials.{}.surface_energy", self.fluid.material);
+        let solid = match (&w.solid, w.young_angle_deg) {
+            (Some(_), Some(_)) => {
+                return Err((
+                    "wetting.young_angle_deg".into(),
+                    "give either `solid` or `young_angle_deg`, not both".into(),
+                ));
+            }
+            (Some(name), None) => Some(self.surface_energy(name).ok_or_else(|| {
+                (
+                    "wetting.solid".into(),
+                    format!(
+                        "unknown solid `{name}`: define [materials.{name}] with surface_energy = \
+                         [dispersion, dipole, hydrogen] in N/m, or use a library solid (nureru materials)"
+                    ),
+                )
+            })?),
+            (None, Some(theta)) => {
+                if !(theta > 0.0 && theta < 180.0) {
+                    return Err((
+                        "wetting.young_angle_deg".into(),
+                        format!("must be in (0, 180) degrees, got {theta}"),
+                    ));
+                }
+                let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
+                    (liquid_key.clone(), "the synthetic solid needs the liquid's components".into())
+                })?;
+                if liquid.dispersion <= 0.0 {
+                    return Err((liquid_key.clone(), "needs a dispersion component > 0".into()));
+                }
+                Some(kh::synthetic_dispersive_solid(theta, &liquid))
+            }
+            (None, None) => None,
+        };
+        let (gamma_s, gamma_sl, young) = match solid {
+            Some(s) => {
+                let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
+                    (
+                        liquid_key.clone(),
+                        "γ_sl (eq. 40) needs the liquid's Kitazaki–Hata components".into(),
+                    )
+                })?;
+                // γ_s − γ_sl is taken from eq. (40) with the liquid's components; γ_l itself
+                // is the liquid's `surface_tension`.
+                let gsl = kh::gamma_sl(&s, &liquid) * 1e-3;
+                let theta = kh::Wetting::from_cos((s.total() * 1e-3 - gsl) / gamma_l).theta_deg();
+                (s.total() * 1e-3, gsl, theta)
+            }
+            None => (f64::NAN, f64::NAN, None),
+        };
+        let kondo = w.contact_angle_deg.or(young);
+        match w.model.as_str() {
+            "natsume" if solid.is_none() => Err((
+                "wetting.solid".into(),
+                "the natsume model needs the solid: set `solid` or `young_angle_deg`".into(),
+            )),
+            "kondo" if kondo.is_none() => Err((
+                "wetting.contact_angle_deg".into(),
+                "the kondo model needs a contact angle: set `contact_angle_deg`, or a \
+                 partially wetting `solid` / `young_angle_deg`"
+                    .into(),
+            )),
+            _ => Ok(Some(ResolvedWetting {
+                gamma_l,
+                gamma_s,
+                gamma_sl,
+                young_angle_deg: young,
+                kondo_angle_deg: kondo,
+            })),
+        }
+    }
+}
+
+/// Value checks of `[wetting]` (the radii against `r_max` [l0], the largest list radius).
+pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
+    let w = &sc.wetting;
+    if !MODELS.contains(&w.model.as_str()) {
+        return Err((
+            "wetting.model".into(),
+            format!("unknown model `{}`; known: {}", w.model, MODELS.join(", ")),
+        ));
+    }
+    if w.model == "none" {
+        return Ok(());
+    }
+    if let Some(t) = w.contact_angle_deg
+        && !(t > 0.0 && t < 180.0)
+    {
+        return Err((
+            "wetting.contact_angle_deg".into(),
+            format!("must be in (0, 180) degrees, got {t}"),
+        ));
+    }
+    for (key, v) in [("re_st", w.re_st), ("r_wn", w.r_wn)] {
+        if !(v > 1.0 && v <= r_max) {
+            return Err((
+                format!("wetting.{key}"),
+                format!("must be in (1, largest radius {r_max}] l0, got {v}"),
+            ));
+        }
+    }
+    if !(w.r_pin >= 0.0 && w.r_pin <= r_max) {
+        return Err((
+            "wetting.r_pin".into(),
+            format!(
+                "must be in [0, {r_max}] l0 (0 = no pinning), got {}",
+                w.r_pin
+            ),
+        ));
+    }
+    for (key, v) in [("eta", w.eta), ("beta1", w.beta1), ("beta2", w.beta2)] {
+        if !(v > 0.0 && v < 1.0) {
+            return Err((
+                format!("wetting.{key}"),
+                format!("must be in (0, 1), got {v}"),
+            ));
+        }
+    }
+    if w.beta1 >= w.beta2 {
+        return Err((
+            "wetting.beta2".into(),
+            format!("must exceed beta1 = {}, got {}", w.beta1, w.beta2),
+        ));
+    }
+    for (key, v) in [
+        ("marrone_h", w.marrone_h),
+        ("heaviside_width", w.heaviside_width),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err((format!("wetting.{key}"), format!("must be > 0, got {v}")));
+        }
+    }
+    let gamma_l = sc.liquid().surface_tension;
+    if !(gamma_l.is_finite() && gamma_l > 0.0) {
+        return Err((
+            format!("materials.{}.surface_tension", sc.fluid.material),
+            "the wetting model needs the liquid's surface tension > 0 [N/m]".into(),
+        ));
+    }
+    sc.resolve_wetting().map(|_| ())
+}
