@@ -14,6 +14,7 @@ pub mod models;
 pub mod neighbors;
 pub mod operators;
 pub mod particles;
+pub mod plot;
 pub mod pressure;
 pub mod reduce;
 pub mod run;

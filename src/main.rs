@@ -47,6 +47,11 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Write RUN_DIR/plots/*.png from RUN_DIR/series.csv.
+    Plot {
+        /// A run's output directory.
+        run_dir: PathBuf,
+    },
     /// List the built-in scenarios.
     Scenarios,
     /// Built-in scenario commands.
@@ -94,6 +99,12 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 println!("{}", serde_json::to_string_pretty(&report)?);
             } else {
                 print!("{}", materials::render_text(&report));
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Plot { run_dir } => {
+            for p in nureru::plot::plot_run(&run_dir)? {
+                println!("{}", p.display());
             }
             Ok(ExitCode::SUCCESS)
         }
