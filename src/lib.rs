@@ -17,6 +17,7 @@ pub mod particles;
 pub mod plot;
 pub mod pressure;
 pub mod reduce;
+pub mod report;
 pub mod run;
 pub mod scenario;
 pub mod stability;

@@ -52,6 +52,11 @@ enum Command {
         /// A run's output directory.
         run_dir: PathBuf,
     },
+    /// Write RUN_DIR/report.html (self-contained; makes the plots too).
+    Report {
+        /// A run's output directory.
+        run_dir: PathBuf,
+    },
     /// List the built-in scenarios.
     Scenarios,
     /// Built-in scenario commands.
@@ -106,6 +111,11 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             for p in nureru::plot::plot_run(&run_dir)? {
                 println!("{}", p.display());
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Report { run_dir } => {
+            nureru::plot::plot_run(&run_dir)?;
+            println!("{}", nureru::report::write_report(&run_dir)?.display());
             Ok(ExitCode::SUCCESS)
         }
         Command::Scenarios => {
