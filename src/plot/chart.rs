@@ -1,7 +1,7 @@
 //! The generic chart: named line or marker series, axis labels, an optional title in a
 //! fixed band at the top, a legend, an optional y = x reference line, linear or log y.
 
-use super::{PlotError, ensure_font, fmt_num};
+use super::{PlotError, ensure_font, fmt_num, fmt_tick};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 use std::ops::Range;
@@ -166,10 +166,11 @@ pub fn line_plot(plot: &LinePlot, path: &Path) -> Result<(), PlotError> {
         band.draw_text(title, &style, (w as i32 / 2, TITLE_BAND_PX as i32 / 2 + 4))
             .map_err(|e| draw_err(&e))?;
     }
+    let y_span = y_range.end - y_range.start;
     if plot.log_y {
-        draw_body(&body, plot, x_range, y_range.log_scale(), &usable)
+        draw_body(&body, plot, x_range, y_range.log_scale(), y_span, &usable)
     } else {
-        draw_body(&body, plot, x_range, y_range, &usable)
+        draw_body(&body, plot, x_range, y_range, y_span, &usable)
     }
     .map_err(|e| draw_err(&e))?;
     root.present().map_err(|e| draw_err(&e))
@@ -180,12 +181,16 @@ fn draw_body<Y>(
     plot: &LinePlot,
     x_range: Range<f64>,
     y_coord: Y,
+    y_span: f64,
     usable: &dyn Fn(&(f64, f64)) -> bool,
 ) -> Result<(), String>
 where
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
 {
+    // Tick spacing is about a tenth of the range (plotters picks ~10 labels per axis).
+    let x_step = (x_range.end - x_range.start) / 10.0;
+    let y_step = y_span / 10.0;
     let mut chart = ChartBuilder::on(area)
         .margin_left(12)
         .margin_right(28)
@@ -202,8 +207,14 @@ where
         .y_desc(plot.y_label.as_str())
         .label_style(label_font.clone())
         .axis_desc_style(desc_font)
-        .x_label_formatter(&|v| fmt_num(*v))
-        .y_label_formatter(&|v| fmt_num(*v))
+        .x_label_formatter(&|v| fmt_tick(*v, x_step))
+        .y_label_formatter(&|v| {
+            if plot.log_y {
+                fmt_num(*v)
+            } else {
+                fmt_tick(*v, y_step)
+            }
+        })
         .light_line_style(RGBColor(236, 236, 236))
         .bold_line_style(RGBColor(214, 214, 214))
         .axis_style(INK)

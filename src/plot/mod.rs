@@ -119,9 +119,49 @@ pub fn fmt_num(v: f64) -> String {
     s.to_string()
 }
 
+/// Tick-label text for a value on a linear axis whose ticks are about `step` apart: enough
+/// digits to tell neighbouring ticks apart, trailing zeros dropped.
+pub fn fmt_tick(v: f64, step: f64) -> String {
+    if !(step.is_finite() && step > 0.0) || v == 0.0 || !v.is_finite() {
+        return fmt_num(v);
+    }
+    let step_exp = step.log10().floor() as i32;
+    let a = v.abs();
+    if !(1e-3..1e5).contains(&a) {
+        let digits = (a.log10().floor() as i32 - step_exp).clamp(0, 6) as usize;
+        let s = format!("{v:.digits$e}");
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        return format!("{mantissa}e{exp}");
+    }
+    let decimals = (-step_exp).clamp(0, 10) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::fmt_num;
+    use super::{fmt_num, fmt_tick};
+
+    #[test]
+    fn ticks_keep_enough_digits_for_their_spacing() {
+        assert_eq!(fmt_tick(0.00098, 0.00001), "9.8e-4");
+        assert_eq!(fmt_tick(0.00101, 0.00001), "0.00101");
+        assert_eq!(fmt_tick(0.0105, 0.0005), "0.0105");
+        assert_eq!(fmt_tick(0.01, 0.002), "0.01");
+        assert_eq!(fmt_tick(120.0, 20.0), "120");
+        assert_eq!(fmt_tick(3.5e-9, 5e-10), "3.5e-9");
+        assert_eq!(fmt_tick(0.0, 5e-10), "0");
+        assert_eq!(fmt_tick(22.4, 0.2), "22.4");
+    }
 
     #[test]
     fn tick_labels_are_compact() {
