@@ -165,16 +165,15 @@ fn report_is_self_contained_with_escaped_text_tables_and_pictures() {
         !html.contains("volume method"),
         "no volume angle in this summary"
     );
-    if std::env::var_os("NURERU_KEEP_REPORT").is_none() {
-        std::fs::remove_dir_all(&dir).ok();
-    } else {
-        println!("kept {}", dir.display());
-    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn bad_run_directories_give_errors_naming_the_file() {
     let dir = tmp_dir("bad");
+    let gone = dir.join("no-such-run");
+    let msg = write_report(&gone).unwrap_err().to_string();
+    assert!(msg.contains("no-such-run: no such run directory"), "{msg}");
     let msg = write_report(&dir).unwrap_err().to_string();
     assert!(msg.contains("summary.json"), "{msg}");
 
@@ -192,6 +191,12 @@ fn bad_run_directories_give_errors_naming_the_file() {
     let msg = write_report(&dir).unwrap_err().to_string();
     assert!(msg.contains("series.csv:2: column `ms_step`"), "{msg}");
 
+    // Nothing to plot: the page says so instead of showing empty charts.
+    std::fs::write(dir.join("series.csv"), "step,time_s\n0,0\n1,1\n").unwrap();
+    let html = std::fs::read_to_string(write_report(&dir).unwrap()).unwrap();
+    assert!(html.contains("No plots (series.csv has no plottable columns)"));
+    assert_eq!(html.matches("<img ").count(), 0);
+
     // A file in render/ that is not a PNG is left out with a note, never a broken image.
     std::fs::write(
         dir.join("series.csv"),
@@ -203,11 +208,7 @@ fn bad_run_directories_give_errors_naming_the_file() {
     let html = std::fs::read_to_string(write_report(&dir).unwrap()).unwrap();
     assert!(html.contains("side_000001.png: not a PNG file"));
     assert_eq!(html.matches("<img ").count(), 1, "only the ms/step plot");
-    if std::env::var_os("NURERU_KEEP_REPORT").is_none() {
-        std::fs::remove_dir_all(&dir).ok();
-    } else {
-        println!("kept {}", dir.display());
-    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 // ---- headless Chromium -------------------------------------------------------------------
@@ -356,6 +357,7 @@ fn chromium_shows_the_report_without_errors() {
         badge_green > 300,
         "status badge not visible: {badge_green} pixels"
     );
+    // NURERU_KEEP_REPORT=1 keeps the directory (report, DOM dump, screenshot) to look at.
     if std::env::var_os("NURERU_KEEP_REPORT").is_none() {
         std::fs::remove_dir_all(&dir).ok();
     } else {

@@ -21,6 +21,7 @@ const ANGLE_COLUMNS: [(&str, &str); 3] = [
 /// dashed line, when present), kinetic energy (log y when it spans over two decades), maximum
 /// speed, PPE iterations and wall time per step.
 pub fn plot_run(run_dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
+    check_run_dir(run_dir)?;
     let csv = run_dir.join("series.csv");
     let table = SeriesTable::read(&csv)?;
     table.require("step")?;
@@ -83,6 +84,22 @@ pub fn plot_run(run_dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
         emit("ms_per_step.png", plot)?;
     }
     Ok(written)
+}
+
+/// An error unless `run_dir` is an existing directory.
+pub fn check_run_dir(run_dir: &Path) -> Result<(), PlotError> {
+    if run_dir.is_dir() {
+        return Ok(());
+    }
+    let why = if run_dir.exists() {
+        "not a directory (expected a run directory written by `nureru run`)"
+    } else {
+        "no such run directory"
+    };
+    Err(PlotError::Io {
+        path: run_dir.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::NotFound, why),
+    })
 }
 
 /// One case of a contact-angle sweep.

@@ -35,6 +35,9 @@ pub enum ReportError {
     /// Making the plots failed.
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// Writing `report.html` failed.
+    #[error(transparent)]
+    Write(#[from] crate::io::IoError),
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
@@ -64,6 +67,7 @@ pub fn read_summary(run_dir: &Path) -> Result<Value, ReportError> {
 /// Write `RUN_DIR/report.html` and return its path. Makes the plots first when
 /// `RUN_DIR/plots/` has no PNG (see [`plot::plot_run`]).
 pub fn write_report(run_dir: &Path) -> Result<PathBuf, ReportError> {
+    plot::check_run_dir(run_dir)?;
     let summary = read_summary(run_dir)?;
     let plots_dir = run_dir.join("plots");
     if pngs(&plots_dir)?.is_empty() {
@@ -71,10 +75,7 @@ pub fn write_report(run_dir: &Path) -> Result<PathBuf, ReportError> {
     }
     let page = render(run_dir, &summary)?;
     let out = run_dir.join("report.html");
-    crate::io::write_atomic(&out, page.as_bytes()).map_err(|e| ReportError::Io {
-        path: out.clone(),
-        source: std::io::Error::other(e.to_string()),
-    })?;
+    crate::io::write_atomic(&out, page.as_bytes())?;
     Ok(out)
 }
 
@@ -111,7 +112,7 @@ pub fn render(run_dir: &Path, summary: &Value) -> Result<String, ReportError> {
     body += &html::section(
         "plots",
         "Plots",
-        &figs(plots, "No plots (series.csv has no rows to plot)."),
+        &figs(plots, "No plots (series.csv has no plottable columns)."),
     );
     let mut pics = figs(
         pictures,
