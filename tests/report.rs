@@ -133,8 +133,13 @@ fn report_is_self_contained_with_escaped_text_tables_and_pictures() {
     );
     assert_eq!(html.matches("<img ").count(), 6);
     assert!(!html.contains("src=\"file:") && !html.contains("<script"));
-    let first_caption = html.find("contact angle</figcaption>").unwrap();
-    assert!(first_caption < html.find("kinetic energy</figcaption>").unwrap());
+    let first_plot = html.find("alt=\"contact angle\"").unwrap();
+    assert!(first_plot < html.find("alt=\"kinetic energy\"").unwrap());
+    assert!(
+        !html.contains("contact angle</figcaption>"),
+        "plots carry their own title"
+    );
+    assert!(html.contains("<figcaption>side view, frame 40</figcaption>"));
     assert!(html.contains("side view, frame 40") && html.contains("oblique view, frame 40"));
     assert!(
         !html.contains("frame 10"),

@@ -50,13 +50,17 @@ pub fn grid_table(id: &str, header: &[&str], rows: &[Vec<String>]) -> String {
     s + "</table>\n"
 }
 
-/// A figure with a PNG inlined as a data URI.
-pub fn png_figure(png: &[u8], caption: &str) -> String {
+/// A figure with a PNG inlined as a data URI; `alt` is the image's text alternative and
+/// the caption below it unless `captioned` is false (plots carry their own title).
+pub fn png_figure(png: &[u8], alt: &str, captioned: bool) -> String {
     let data = base64::engine::general_purpose::STANDARD.encode(png);
-    format!(
-        "<figure><img src=\"data:image/png;base64,{data}\" alt=\"{alt}\"><figcaption>{alt}</figcaption></figure>\n",
-        alt = escape(caption)
-    )
+    let alt = escape(alt);
+    let caption = if captioned {
+        format!("<figcaption>{alt}</figcaption>")
+    } else {
+        String::new()
+    };
+    format!("<figure><img src=\"data:image/png;base64,{data}\" alt=\"{alt}\">{caption}</figure>\n")
 }
 
 /// A section with a heading and already-built HTML content.

@@ -96,11 +96,11 @@ pub fn render(run_dir: &Path, summary: &Value) -> Result<String, ReportError> {
     let mut notes = Vec::new();
     let mut plots = String::new();
     for p in ordered_plots(pngs(&run_dir.join("plots"))?) {
-        plots += &figure(&p, &caption_of(&p), &mut notes)?;
+        plots += &figure(&p, &caption_of(&p), false, &mut notes)?;
     }
     let mut pictures = String::new();
     for (p, caption) in latest_renders(&run_dir.join("render"))? {
-        pictures += &figure(&p, &caption, &mut notes)?;
+        pictures += &figure(&p, &caption, true, &mut notes)?;
     }
     let figs = |html: String, none: &str| {
         if html.is_empty() {
@@ -404,11 +404,16 @@ fn latest_renders(dir: &Path) -> Result<Vec<(PathBuf, String)>, ReportError> {
 
 /// An inlined figure, or a note when the file is not a PNG (so the page never shows a
 /// broken image).
-fn figure(p: &Path, caption: &str, notes: &mut Vec<String>) -> Result<String, ReportError> {
+fn figure(
+    p: &Path,
+    caption: &str,
+    captioned: bool,
+    notes: &mut Vec<String>,
+) -> Result<String, ReportError> {
     let bytes = std::fs::read(p).map_err(io_err(p))?;
     if !bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
         notes.push(format!("Left out {}: not a PNG file.", p.display()));
         return Ok(String::new());
     }
-    Ok(html::png_figure(&bytes, caption))
+    Ok(html::png_figure(&bytes, caption, captioned))
 }
