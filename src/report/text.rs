@@ -130,6 +130,7 @@ mod tests {
             "ms_per_step": {"mean": 16.0, "median": 16.355, "max": 31.0},
             "contact_angle_half_deg": 85.24,
             "contact_angle_fit_deg": 84.06,
+            "contact_angle_volume_deg": null,
             "young_angle_deg": 90.0,
             "some_future_key": [1, 2]
         })
@@ -148,6 +149,7 @@ mod tests {
             lines[2],
             "  steps          1500, 1.500e-2 s simulated in 24.1 s wall (16.36 ms/step median)"
         );
+        // The volume angle was not measurable (NaN is written as null): left out.
         assert_eq!(
             lines[3],
             "  contact angle  θ/2 85.2°, fit 84.1°  (vs Young 90.0°)"
