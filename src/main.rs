@@ -47,6 +47,16 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Write RUN_DIR/plots/*.png from RUN_DIR/series.csv.
+    Plot {
+        /// A run's output directory.
+        run_dir: PathBuf,
+    },
+    /// Write RUN_DIR/report.html (self-contained; makes the plots too).
+    Report {
+        /// A run's output directory.
+        run_dir: PathBuf,
+    },
     /// List the built-in scenarios.
     Scenarios,
     /// Built-in scenario commands.
@@ -95,6 +105,17 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             } else {
                 print!("{}", materials::render_text(&report));
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Plot { run_dir } => {
+            for p in nureru::plot::plot_run(&run_dir)? {
+                println!("{}", p.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Report { run_dir } => {
+            nureru::plot::plot_run(&run_dir)?;
+            println!("{}", nureru::report::write_report(&run_dir)?.display());
             Ok(ExitCode::SUCCESS)
         }
         Command::Scenarios => {
