@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod io;
 pub mod kernel;
 pub mod measure;
+pub mod mesh;
 pub mod models;
 pub mod neighbors;
 pub mod operators;

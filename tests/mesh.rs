@@ -1,0 +1,149 @@
+//! Surface meshes from particle frames (splashsurf_lib): a lattice sphere of radius 10 l0 must
+//! give a closed surface enclosing the particles' volume N l0³, and the mesh utilities must
+//! reproduce exact values on simple shapes.
+
+use nureru::geometry;
+use nureru::mesh::{FrameSel, Mesh, MeshParams, mesh_run, reconstruct};
+use nureru::scenario::Scenario;
+
+const L0: f64 = 1.0e-4;
+
+/// Fluid particles of a lattice sphere of radius `r_l0 · l0` built by the geometry module.
+fn lattice_sphere(r_l0: f64) -> Vec<[f64; 3]> {
+    let text = format!(
+        "name = \"sphere\"\n[numerics]\nl0 = {L0:e}\ndt = 1.0e-5\nsteps = 1\n[fluid]\nmaterial = \"water\"\n\
+         [[geometry]]\ntype = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = {:e}\n",
+        r_l0 * L0
+    );
+    let sc = Scenario::from_toml(&text, "sphere.toml").unwrap_or_else(|e| panic!("{e}"));
+    let built = geometry::build(&sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"));
+    built.fluid.iter().map(|p| [p.x, p.y, p.z]).collect()
+}
+
+#[test]
+fn lattice_sphere_mesh_is_closed_and_holds_the_particle_volume() {
+    let pts = lattice_sphere(10.0);
+    let n = pts.len();
+    let mesh = reconstruct(&pts, L0, &MeshParams::default(), "sphere").expect("mesh");
+    let e = mesh.edge_stats();
+    let v = mesh.signed_volume();
+    let want = n as f64 * L0.powi(3);
+    let r_eq = (3.0 * v.abs() / (4.0 * std::f64::consts::PI)).cbrt();
+    println!(
+        "{n} particles: {} vertices, {} triangles, {} edges ({} boundary, {} non-manifold); \
+         volume {v:.4e} m3 vs N l0^3 {want:.4e} ({:+.2} %), r_eq = {:.3} l0",
+        mesh.vertices.len(),
+        mesh.triangles.len(),
+        e.edges,
+        e.boundary,
+        e.non_manifold,
+        100.0 * (v / want - 1.0),
+        r_eq / L0
+    );
+    assert!(e.is_closed(), "not closed: {e:?}");
+    // Closed triangle mesh: every edge in exactly two triangles, so 3 T = 2 E.
+    assert_eq!(3 * mesh.triangles.len(), 2 * e.edges);
+    // Outward orientation (positive volume) and 5 % of N l0^3.
+    assert!(v > 0.0, "inward-facing triangles: volume {v}");
+    assert!((v / want - 1.0).abs() < 0.05, "volume {v} vs {want}");
+    // Every vertex lies on a sphere of the equivalent radius to within one spacing.
+    let c = mesh.centroid();
+    for p in &mesh.vertices {
+        let d = ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2)).sqrt();
+        assert!(
+            (d - r_eq).abs() < L0,
+            "vertex at {d} from the centre, r_eq {r_eq}"
+        );
+    }
+}
+
+#[test]
+fn smoothing_keeps_the_sphere_closed_and_its_volume() {
+    let pts = lattice_sphere(6.0);
+    let raw = reconstruct(&pts, L0, &MeshParams::default(), "sphere").expect("mesh");
+    let params = MeshParams {
+        smooth_iterations: Some(5),
+        ..MeshParams::default()
+    };
+    let smooth = reconstruct(&pts, L0, &params, "sphere").expect("mesh");
+    assert!(smooth.edge_stats().is_closed());
+    let (v0, v1) = (raw.signed_volume(), smooth.signed_volume());
+    println!(
+        "volume raw {v0:.4e}, smoothed {v1:.4e} ({:+.2} %)",
+        100.0 * (v1 / v0 - 1.0)
+    );
+    // Laplacian smoothing shrinks a convex body, but only slightly for 5 iterations.
+    assert!(v1 < v0 && v1 > 0.97 * v0, "{v0} -> {v1}");
+}
+
+/// Unit cube with outward triangles.
+fn cube() -> Mesh {
+    let vertices = (0..8)
+        .map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64])
+        .collect();
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let triangles = quads
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect();
+    Mesh {
+        vertices,
+        triangles,
+    }
+}
+
+#[test]
+fn cube_utilities_are_exact_and_a_hole_is_found() {
+    let mut m = cube();
+    assert!((m.signed_volume() - 1.0).abs() < 1e-12);
+    assert!((m.area() - 6.0).abs() < 1e-12);
+    assert!(m.edge_stats().is_closed());
+    assert_eq!(m.edge_stats().edges, 18);
+    m.triangles.pop();
+    let e = m.edge_stats();
+    assert!(!e.is_closed());
+    assert_eq!(e.boundary, 3);
+}
+
+#[test]
+fn bad_parameters_and_run_dirs_are_clear_errors() {
+    let pts = lattice_sphere(3.0);
+    let bad = MeshParams {
+        iso: Some(1.5),
+        ..MeshParams::default()
+    };
+    let err = reconstruct(&pts, L0, &bad, "sphere")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("iso"), "{err}");
+    let err = reconstruct(&[], L0, &MeshParams::default(), "empty")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("no particles"), "{err}");
+    let nowhere = std::path::Path::new("/nonexistent/nureru-run");
+    let err = mesh_run(nowhere, FrameSel::Last, &MeshParams::default())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("/nonexistent/nureru-run"), "{err}");
+    let unknown: Result<MeshParams, _> = toml::from_str("radius = 1e-4\nsmothing = 3.0\n");
+    assert!(unknown.is_err(), "unknown keys must be rejected");
+}
+
+#[test]
+fn boundary_iso_matches_a_hand_sum_and_the_bulk() {
+    // For compact support 2 l0 the half-space face value, by an independent summation in
+    // the module's derivation, is 0.586; it must lie between 1/2 (plain smoothed indicator)
+    // and 1 (bulk), and grow with the support (the outer layer's deficit grows).
+    let iso2 = nureru::mesh::boundary_iso(2.0);
+    let iso3 = nureru::mesh::boundary_iso(3.0);
+    println!("boundary iso: {iso2:.4} (support 2 l0), {iso3:.4} (3 l0)");
+    assert!((iso2 - 0.586).abs() < 0.002, "{iso2}");
+    assert!(iso3 > iso2 && iso3 < 1.0);
+}
