@@ -17,6 +17,7 @@ pub mod operators;
 pub mod particles;
 pub mod pressure;
 pub mod reduce;
+pub mod render;
 pub mod run;
 pub mod scenario;
 pub mod stability;

@@ -1,4 +1,4 @@
-//! `nureru` command line (clap): run, scenarios, scenario show, materials.
+//! `nureru` command line (clap): run, scenarios, scenario show, materials, mesh, render.
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -64,6 +64,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Reconstruct liquid surface meshes (PLY + OBJ) of a run's frames.
+    Mesh(nureru::mesh::cli::MeshArgs),
+    /// Render pictures (PNG, or an animated GIF) of a run's frames.
+    Render(nureru::render::cli::RenderArgs),
 }
 
 #[derive(Subcommand)]
@@ -88,6 +92,8 @@ fn main() -> ExitCode {
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
+        Command::Mesh(args) => args.run().map(|()| ExitCode::SUCCESS),
+        Command::Render(args) => args.run().map(|()| ExitCode::SUCCESS),
         Command::Materials { liquid, json } => {
             let report = materials::report(&liquid).map_err(|e| anyhow::anyhow!(e))?;
             if json {

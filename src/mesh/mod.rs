@@ -22,6 +22,7 @@
 //! Reconstruction is done in lattice units (positions divided by `l0`) and single precision,
 //! then scaled back to metres.
 
+pub mod cli;
 mod iso;
 pub mod run;
 mod write;

@@ -1,0 +1,213 @@
+//! Rendering a run directory's frames to `RUN_DIR/render/` (PNGs and an animated GIF).
+
+use super::{RenderOptions, Scene, View, raster::box_mesh, render};
+use crate::io::vtu::read_vtu;
+use crate::io::write_atomic;
+use crate::mesh::run::{FrameRef, RunInfo, progress};
+use crate::mesh::{FrameSel, Mesh, MeshError, MeshParams, bounds, reconstruct};
+use std::path::{Path, PathBuf};
+
+fn invalid(path: &Path, reason: impl Into<String>) -> MeshError {
+    MeshError::Invalid {
+        path: path.to_path_buf(),
+        reason: reason.into(),
+    }
+}
+
+/// The solid as boxes: one box if the particles fill their bounding box on the lattice
+/// (a plate), else a cube of side l0 per wall particle (kind 1; all particles if the file
+/// has no `kind`).
+fn solid_mesh(path: &Path, l0: f64) -> Result<Mesh, MeshError> {
+    let data = read_vtu(path)?;
+    let Some((lo, hi)) = bounds(&data.points) else {
+        return Ok(Mesh::default());
+    };
+    let half = 0.5 * l0;
+    let cells: f64 = (0..3)
+        .map(|a| ((hi[a] - lo[a]) / l0).round() + 1.0)
+        .product();
+    if (cells - data.points.len() as f64).abs() < 0.5 {
+        return Ok(box_mesh(lo.map(|v| v - half), hi.map(|v| v + half)));
+    }
+    let kind = data.ints.get("kind");
+    let mut mesh = Mesh::default();
+    for (i, p) in data.points.iter().enumerate() {
+        if kind.is_some_and(|k| k.get(i) != Some(&1)) {
+            continue;
+        }
+        let mut cube = box_mesh(p.map(|v| v - half), p.map(|v| v + half));
+        let base = mesh.vertices.len();
+        mesh.vertices.append(&mut cube.vertices);
+        mesh.triangles
+            .extend(cube.triangles.iter().map(|t| t.map(|k| k + base)));
+    }
+    Ok(mesh)
+}
+
+/// `contact_angle_half_deg` of `summary.json`, if present.
+fn summary_angle(dir: &Path) -> Result<Option<f64>, MeshError> {
+    let path = dir.join("summary.json");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(None);
+    };
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| invalid(&path, format!("not JSON: {e}")))?;
+    Ok(v.get("contact_angle_half_deg").and_then(|a| a.as_f64()))
+}
+
+/// Framing box: the union of the frames' particle bounds, widened by 20 % sideways and
+/// lowered by 30 % of the drop size so that the plate shows below the drop.
+fn framing(run: &RunInfo, frames: &[&FrameRef]) -> Result<([f64; 3], [f64; 3]), MeshError> {
+    let mut all: Option<([f64; 3], [f64; 3])> = None;
+    for f in frames {
+        if let Some((lo, hi)) = bounds(&run.fluid_positions(f)?) {
+            all = Some(match all {
+                None => (lo, hi),
+                Some((a, b)) => (
+                    std::array::from_fn(|k| a[k].min(lo[k])),
+                    std::array::from_fn(|k| b[k].max(hi[k])),
+                ),
+            });
+        }
+    }
+    let (lo, hi) = all.ok_or_else(|| invalid(&run.dir, "the selected frames hold no particles"))?;
+    let size = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max) + run.l0;
+    let m = 0.2 * size;
+    Ok((
+        [lo[0] - m, lo[1] - m, lo[2] - 0.3 * size],
+        [hi[0] + m, hi[1] + m, hi[2] + 0.1 * size],
+    ))
+}
+
+/// Laplacian smoothing iterations for pictures: they damp the lattice terraces of the
+/// reconstructed surface (about 3 marching-cubes cells high) several-fold while shrinking a
+/// drop's volume by about 1 %.
+const PICTURE_SMOOTHING: usize = 15;
+
+struct Renderer {
+    run: RunInfo,
+    solid: Mesh,
+    frame: ([f64; 3], [f64; 3]),
+    angle: Option<f64>,
+}
+
+impl Renderer {
+    fn new(run_dir: &Path, frames: &[&FrameRef], run: RunInfo) -> Result<Self, MeshError> {
+        let solid = match &run.solid {
+            Some(p) => solid_mesh(p, run.l0)?,
+            None => Mesh::default(),
+        };
+        let frame = framing(&run, frames)?;
+        let angle = summary_angle(run_dir)?;
+        Ok(Renderer {
+            run,
+            solid,
+            frame,
+            angle,
+        })
+    }
+
+    fn picture(
+        &self,
+        f: &FrameRef,
+        view: View,
+        size: (u32, u32),
+    ) -> Result<tiny_skia::Pixmap, MeshError> {
+        let pos = self.run.fluid_positions(f)?;
+        let params = MeshParams {
+            smooth_iterations: Some(PICTURE_SMOOTHING),
+            ..MeshParams::default()
+        };
+        let liquid = reconstruct(&pos, self.run.l0, &params, &f.path.display().to_string())?;
+        let scene = Scene {
+            liquid,
+            solid: self.solid.clone(),
+            frame: Some(self.frame),
+            time: Some(f.time),
+            gonio_skip: 1.5 * self.run.l0,
+        };
+        // The summary's angle belongs to the final state only.
+        let last = self.run.frames.last().map(|l| l.number) == Some(f.number);
+        let opt = RenderOptions {
+            view,
+            width: size.0,
+            height: size.1,
+            annotate: true,
+            angle: self.angle.filter(|_| last).map(|a| (a, "θ/2")),
+        };
+        Ok(render(&scene, &opt)?.pixmap)
+    }
+}
+
+fn render_dir(run_dir: &Path) -> Result<PathBuf, MeshError> {
+    let dir = run_dir.join("render");
+    std::fs::create_dir_all(&dir).map_err(|e| invalid(&dir, format!("cannot create: {e}")))?;
+    Ok(dir)
+}
+
+/// Render the selected frames of a run to `RUN_DIR/render/<view>_NNNNNN.png`.
+pub fn render_run(
+    run_dir: &Path,
+    sel: FrameSel,
+    view: View,
+    size: (u32, u32),
+) -> Result<Vec<PathBuf>, MeshError> {
+    let run = RunInfo::load(run_dir)?;
+    let frames: Vec<FrameRef> = run.select(sel)?.into_iter().cloned().collect();
+    let refs: Vec<&FrameRef> = frames.iter().collect();
+    let r = Renderer::new(run_dir, &refs, run)?;
+    let dir = render_dir(run_dir)?;
+    let bar = progress(frames.len(), "rendering");
+    let mut out = Vec::new();
+    for f in &frames {
+        let pm = r.picture(f, view, size)?;
+        let path = dir.join(format!("{}_{:06}.png", view.name(), f.number));
+        let png = pm
+            .encode_png()
+            .map_err(|e| invalid(&path, format!("PNG encoding: {e}")))?;
+        write_atomic(&path, &png)?;
+        out.push(path);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    Ok(out)
+}
+
+/// Render the selected frames into one looping animated GIF, `RUN_DIR/render/<view>.gif`
+/// (0.1 s per frame). Returns its path.
+pub fn render_gif(
+    run_dir: &Path,
+    sel: FrameSel,
+    view: View,
+    size: (u32, u32),
+) -> Result<PathBuf, MeshError> {
+    let run = RunInfo::load(run_dir)?;
+    let frames: Vec<FrameRef> = run.select(sel)?.into_iter().cloned().collect();
+    let refs: Vec<&FrameRef> = frames.iter().collect();
+    let r = Renderer::new(run_dir, &refs, run)?;
+    let path = render_dir(run_dir)?.join(format!("{}.gif", view.name()));
+    let (w, h) = (
+        u16::try_from(size.0)
+            .map_err(|_| MeshError::Input("GIF width must be below 65536".into()))?,
+        u16::try_from(size.1)
+            .map_err(|_| MeshError::Input("GIF height must be below 65536".into()))?,
+    );
+    let gif_err = |e: gif::EncodingError| invalid(&path, format!("GIF encoding: {e}"));
+    let mut bytes = Vec::new();
+    {
+        let mut enc = gif::Encoder::new(&mut bytes, w, h, &[]).map_err(gif_err)?;
+        enc.set_repeat(gif::Repeat::Infinite).map_err(gif_err)?;
+        let bar = progress(frames.len(), "animating");
+        for f in &frames {
+            let pm = r.picture(f, view, size)?;
+            let mut rgba = pm.data().to_vec();
+            let mut frame = gif::Frame::from_rgba_speed(w, h, &mut rgba, 10);
+            frame.delay = 10;
+            enc.write_frame(&frame).map_err(gif_err)?;
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+    }
+    write_atomic(&path, &bytes)?;
+    Ok(path)
+}
