@@ -122,6 +122,19 @@ fn local_fit_near_the_contact_line_also_reads_the_cap() {
     assert!((g.mean_deg - 120.0).abs() < 3.0, "{}", g.mean_deg);
 }
 
+#[test]
+fn goniometer_refuses_a_picture_without_liquid() {
+    let mask = nureru::render::goniometer::Mask {
+        width: 20,
+        height: 10,
+        data: vec![false; 200],
+    };
+    let err = measure(&mask, &GonioParams::default())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("no liquid"), "{err}");
+}
+
 fn png_stats(path: &std::path::Path) -> (u32, u32, usize) {
     let pm = tiny_skia::Pixmap::load_png(path).expect("PNG decodes");
     let mut colours: Vec<[u8; 4]> = pm

@@ -92,6 +92,11 @@ pub struct Goniometry {
     pub mean_deg: f64,
 }
 
+/// Measure the contact angle on a rendered side-view picture ([`liquid_mask`] + [`measure`]).
+pub fn measure_image(pm: &Pixmap, p: &GonioParams) -> Result<Goniometry, MeshError> {
+    measure(&liquid_mask(pm), p)
+}
+
 /// Measure the contact angle of the drop silhouette in `mask`.
 pub fn measure(mask: &Mask, p: &GonioParams) -> Result<Goniometry, MeshError> {
     let fail = |why: &str| MeshError::Input(format!("goniometer: {why}"));

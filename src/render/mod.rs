@@ -246,7 +246,7 @@ fn annotate(
         stroke_line(pm, s.contact, end, 0.6 * ts, red);
     }
     let text = match opt.angle {
-        Some((v, method)) => format!("θ = {v:.1}° ({method})"),
+        Some((v, method)) => format!("θ = {v:.1}° ({method}), silhouette {:.1}°", g.mean_deg),
         None => format!(
             "θ = {:.1}° (L {:.1}°, R {:.1}°)",
             g.mean_deg, g.left.angle_deg, g.right.angle_deg

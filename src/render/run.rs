@@ -15,9 +15,9 @@ fn invalid(path: &Path, reason: impl Into<String>) -> MeshError {
 }
 
 /// The solid as boxes: one box if the particles fill their bounding box on the lattice
-/// (a plate), else a cube of side l0 per wall particle (kind 1; all particles if the file
-/// has no `kind`).
-fn solid_mesh(path: &Path, l0: f64) -> Result<Mesh, MeshError> {
+/// (a plate), cut to the framed region's x-y extent so that the slab's edges show; else a
+/// cube of side l0 per wall particle (kind 1; all particles if the file has no `kind`).
+fn solid_mesh(path: &Path, l0: f64, frame: ([f64; 3], [f64; 3])) -> Result<Mesh, MeshError> {
     let data = read_vtu(path)?;
     let Some((lo, hi)) = bounds(&data.points) else {
         return Ok(Mesh::default());
@@ -27,7 +27,21 @@ fn solid_mesh(path: &Path, l0: f64) -> Result<Mesh, MeshError> {
         .map(|a| ((hi[a] - lo[a]) / l0).round() + 1.0)
         .product();
     if (cells - data.points.len() as f64).abs() < 0.5 {
-        return Ok(box_mesh(lo.map(|v| v - half), hi.map(|v| v + half)));
+        let (flo, fhi) = frame;
+        let cut_lo = [
+            (lo[0] - half).max(flo[0]),
+            (lo[1] - half).max(flo[1]),
+            lo[2] - half,
+        ];
+        let cut_hi = [
+            (hi[0] + half).min(fhi[0]),
+            (hi[1] + half).min(fhi[1]),
+            hi[2] + half,
+        ];
+        if cut_lo[0] >= cut_hi[0] || cut_lo[1] >= cut_hi[1] {
+            return Ok(Mesh::default());
+        }
+        return Ok(box_mesh(cut_lo, cut_hi));
     }
     let kind = data.ints.get("kind");
     let mut mesh = Mesh::default();
@@ -93,11 +107,11 @@ struct Renderer {
 
 impl Renderer {
     fn new(run_dir: &Path, frames: &[&FrameRef], run: RunInfo) -> Result<Self, MeshError> {
+        let frame = framing(&run, frames)?;
         let solid = match &run.solid {
-            Some(p) => solid_mesh(p, run.l0)?,
+            Some(p) => solid_mesh(p, run.l0, frame)?,
             None => Mesh::default(),
         };
-        let frame = framing(&run, frames)?;
         let angle = summary_angle(run_dir)?;
         Ok(Renderer {
             run,
