@@ -70,7 +70,8 @@ fn summary_angle(dir: &Path) -> Result<Option<f64>, MeshError> {
 }
 
 /// Framing box: the union of the frames' particle bounds, widened by 20 % sideways and
-/// lowered by 30 % of the drop size so that the plate shows below the drop.
+/// lowered by 30 % of the drop size so that the plate shows below the drop, and raised by
+/// 30 % to leave room for the labels above it.
 fn framing(run: &RunInfo, frames: &[&FrameRef]) -> Result<([f64; 3], [f64; 3]), MeshError> {
     let mut all: Option<([f64; 3], [f64; 3])> = None;
     for f in frames {
@@ -89,7 +90,7 @@ fn framing(run: &RunInfo, frames: &[&FrameRef]) -> Result<([f64; 3], [f64; 3]), 
     let m = 0.2 * size;
     Ok((
         [lo[0] - m, lo[1] - m, lo[2] - 0.3 * size],
-        [hi[0] + m, hi[1] + m, hi[2] + 0.1 * size],
+        [hi[0] + m, hi[1] + m, hi[2] + 0.3 * size],
     ))
 }
 
