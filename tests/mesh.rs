@@ -132,6 +132,11 @@ fn bad_parameters_and_run_dirs_are_clear_errors() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("/nonexistent/nureru-run"), "{err}");
+    let table = "radius = 5e-5\nsmoothing = 6.0\niso = 0.6\ncube = 0.5\nsmooth_iterations = 2\n";
+    let parsed: MeshParams = toml::from_str(table).expect("a full [output.mesh] table parses");
+    let r = parsed.resolve(L0).expect("valid");
+    assert!((r.compact_support - 3.0e-4).abs() < 1e-12 && (r.cube_size - 2.5e-5).abs() < 1e-12);
+    assert_eq!((r.iso, r.smooth_iterations), (0.6, 2));
     let unknown: Result<MeshParams, _> = toml::from_str("radius = 1e-4\nsmothing = 3.0\n");
     assert!(unknown.is_err(), "unknown keys must be rejected");
 }

@@ -253,7 +253,9 @@ fn annotate(
         ),
     };
     // Shrink the dots of a label too long for the picture (at least 1 pixel).
-    let fit = (0.92 * w / (6.0 * text.chars().count() as f32)).floor().max(1.0);
+    let fit = (0.92 * w / (6.0 * text.chars().count() as f32))
+        .floor()
+        .max(1.0);
     let ls = ts.min(fit);
     let tx = (w - font::text_width(&text, ls)) / 2.0;
     font::draw_label(pm, &text, tx.max(2.0), 0.04 * h + 12.0 * ts, ls, red);
