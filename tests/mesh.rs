@@ -152,3 +152,22 @@ fn boundary_iso_matches_a_hand_sum_and_the_bulk() {
     assert!((iso2 - 0.586).abs() < 0.002, "{iso2}");
     assert!(iso3 > iso2 && iso3 < 1.0);
 }
+
+#[test]
+fn a_far_splash_particle_gives_a_second_closed_blob() {
+    // A lone particle 60 spacings away (a splash) must neither fail nor open the mesh. The
+    // field of a lone particle is W(r)/W(0) (its own density is m W(0)), which for support
+    // 2 l0 falls to the iso 0.586 at r = 0.635 l0: a ball of 1.07 l0^3.
+    let mut pts = lattice_sphere(4.0);
+    let main = reconstruct(&pts, L0, &MeshParams::default(), "sphere").expect("mesh");
+    pts.push([60.0 * L0, 0.0, 0.0]);
+    let both = reconstruct(&pts, L0, &MeshParams::default(), "splash").expect("mesh");
+    assert!(both.edge_stats().is_closed());
+    let blob = both.signed_volume() - main.signed_volume();
+    println!("splash blob volume {:.3} l0^3", blob / L0.powi(3));
+    let ball = 4.0 / 3.0 * std::f64::consts::PI * (0.635 * L0).powi(3);
+    assert!(
+        (blob / ball - 1.0).abs() < 0.15,
+        "blob volume {blob} vs {ball}"
+    );
+}
