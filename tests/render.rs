@@ -148,7 +148,7 @@ fn png_stats(path: &std::path::Path) -> (u32, u32, usize) {
 }
 
 /// A run directory like `nureru run` writes, with two frames of a lattice cap on a plate.
-fn fake_run(tag: &str) -> PathBuf {
+fn fake_run(tag: &str, splash: Option<[f64; 3]>) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("nureru-render-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("frames")).expect("mkdir");
@@ -159,7 +159,8 @@ fn fake_run(tag: &str) -> PathBuf {
     let sc = Scenario::from_toml(text, "cap.toml").unwrap_or_else(|e| panic!("{e}"));
     let built = geometry::build(&sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"));
     std::fs::write(dir.join("scenario.toml"), sc.to_toml()).expect("scenario");
-    let fluid: Vec<[f64; 3]> = built.fluid.iter().map(|p| [p.x, p.y, p.z]).collect();
+    let mut fluid: Vec<[f64; 3]> = built.fluid.iter().map(|p| [p.x, p.y, p.z]).collect();
+    fluid.extend(splash);
     let solid: Vec<[f64; 3]> = built.solid.iter().map(|(p, _)| [p.x, p.y, p.z]).collect();
     let kind: Vec<i32> = built.solid.iter().map(|(_, k)| *k as i32).collect();
     let kf = vec![0; fluid.len()];
@@ -192,7 +193,7 @@ fn fake_run(tag: &str) -> PathBuf {
 
 #[test]
 fn run_directory_renders_pngs_gif_and_meshes() {
-    let dir = fake_run("all");
+    let dir = fake_run("all", None);
     let pngs = render_run(&dir, FrameSel::All, View::Side, (640, 480)).expect("render");
     assert_eq!(pngs.len(), 2);
     assert!(pngs[1].ends_with("render/side_000005.png"), "{:?}", pngs[1]);
@@ -229,5 +230,24 @@ fn run_directory_renders_pngs_gif_and_meshes() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("4x4"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_splashed_particle_does_not_shrink_the_drop_in_the_picture() {
+    // One particle 5 mm away from a drop about 1.8 mm wide: the framing ignores it, so the
+    // drop still spans more than a third of the picture and the goniometer still reads it.
+    let dir = fake_run("splash", Some([5.0e-3, 0.0, 2.0e-4]));
+    let png = render_run(&dir, FrameSel::Last, View::Side, (640, 480)).expect("render");
+    let pm = tiny_skia::Pixmap::load_png(&png[0]).expect("PNG");
+    let mask = liquid_mask(&pm);
+    let cols = (0..mask.width)
+        .filter(|&x| (0..mask.height).any(|y| mask.data[(y * mask.width + x) as usize]))
+        .count();
+    println!("drop spans {cols} of {} columns", mask.width);
+    assert!(
+        cols as f64 > 0.33 * mask.width as f64,
+        "drop spans only {cols} columns"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -69,13 +69,34 @@ fn summary_angle(dir: &Path) -> Result<Option<f64>, MeshError> {
     Ok(v.get("contact_angle_half_deg").and_then(|a| a.as_f64()))
 }
 
-/// Framing box: the union of the frames' particle bounds, widened by 20 % sideways and
+/// Bounds of the particles less the outermost 0.1 % along each axis (at least one particle
+/// each side kept), so that a few splashed particles far away do not shrink the drop to a
+/// dot in the picture.
+fn core_bounds(points: &[[f64; 3]]) -> Option<([f64; 3], [f64; 3])> {
+    if points.len() < 50 {
+        return bounds(points);
+    }
+    let cut = points.len() / 1000;
+    let mut lo = [0.0; 3];
+    let mut hi = [0.0; 3];
+    let mut v: Vec<f64> = Vec::with_capacity(points.len());
+    for a in 0..3 {
+        v.clear();
+        v.extend(points.iter().map(|p| p[a]));
+        let n = v.len();
+        lo[a] = *v.select_nth_unstable_by(cut, f64::total_cmp).1;
+        hi[a] = *v.select_nth_unstable_by(n - 1 - cut, f64::total_cmp).1;
+    }
+    Some((lo, hi))
+}
+
+/// Framing box: the union of the frames' core particle bounds ([`core_bounds`]), widened by 20 % sideways and
 /// lowered by 30 % of the drop size so that the plate shows below the drop, and raised by
 /// 30 % to leave room for the labels above it.
 fn framing(run: &RunInfo, frames: &[&FrameRef]) -> Result<([f64; 3], [f64; 3]), MeshError> {
     let mut all: Option<([f64; 3], [f64; 3])> = None;
     for f in frames {
-        if let Some((lo, hi)) = bounds(&run.fluid_positions(f)?) {
+        if let Some((lo, hi)) = core_bounds(&run.fluid_positions(f)?) {
             all = Some(match all {
                 None => (lo, hi),
                 Some((a, b)) => (
