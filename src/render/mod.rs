@@ -17,7 +17,7 @@ pub use run::{render_gif, render_run};
 
 use crate::mesh::{Mesh, MeshError};
 use goniometer::{GonioParams, Goniometry};
-use raster::{Camera, Canvas, Material};
+use raster::{Camera, Canvas, Material, ShadowMap};
 use tiny_skia::{Color, LineCap, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 /// Viewing direction.
@@ -128,17 +128,21 @@ pub fn render(scene: &Scene, opt: &RenderOptions) -> Result<Picture, MeshError> 
     const SS: u32 = 2;
     let mut cam = opt.view.camera();
     cam.frame_box(lo, hi, (opt.width * SS, opt.height * SS), 0.9);
-    // Light from the upper left, in front of the picture plane.
-    let l: [f64; 3] =
-        std::array::from_fn(|a| -0.45 * cam.right[a] + 0.75 * cam.up[a] - 0.5 * cam.forward[a]);
+    // Light from the left, 40° to 50° above the plate and a little in front of the picture
+    // plane: the drop's front is lit and its shadow falls to the right, where it shows.
+    let l: [f64; 3] = std::array::from_fn(|a| {
+        -0.7 * cam.right[a] + 0.6 * [0.0, 0.0, 1.0][a] - 0.2 * cam.forward[a]
+    });
     let mut canvas = Canvas::new(
         cam.size.0,
         cam.size.1,
         [0.97, 0.97, 0.96],
         [0.86, 0.86, 0.85],
     );
-    canvas.draw_mesh(&cam, &scene.solid, &SOLID, l, 2);
-    canvas.draw_mesh(&cam, &scene.liquid, &LIQUID, l, 1);
+    // The liquid casts a shadow on the solid (not on itself: the drop stays evenly shaded).
+    let shadow = ShadowMap::new(&scene.liquid, l, lo, hi, 1024);
+    canvas.draw_mesh(&cam, &scene.solid, &SOLID, l, 2, Some(&shadow));
+    canvas.draw_mesh(&cam, &scene.liquid, &LIQUID, l, 1, None);
     let small = canvas.downsample(SS);
     let mut pm = Pixmap::new(small.width, small.height)
         .ok_or_else(|| MeshError::Input("cannot allocate the picture".into()))?;

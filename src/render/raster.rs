@@ -126,6 +126,7 @@ impl Canvas {
         mat: &Material,
         light: [f64; 3],
         id: u8,
+        shadow: Option<&ShadowMap>,
     ) {
         let normals = mesh.vertex_normals();
         let scr: Vec<[f64; 3]> = mesh.vertices.iter().map(|&p| cam.project(p)).collect();
@@ -147,6 +148,7 @@ impl Canvas {
                 .ceil()
                 .min(self.height as f64 - 1.0) as i64;
             let [na, nb, nc] = t.map(|i| normals[i]);
+            let [pa, pb, pc] = t.map(|i| mesh.vertices[i]);
             for y in y0..=y1 {
                 let py = y as f64 + 0.5;
                 for x in x0..=x1 {
@@ -171,8 +173,16 @@ impl Canvas {
                     if dot(n, v) < 0.0 {
                         n = n.map(|x| -x);
                     }
-                    let diffuse = dot(n, l).max(0.0) as f32;
-                    let spec = (dot(n, h).max(0.0) as f32).powf(mat.shininess) * mat.specular;
+                    let in_shadow = shadow.is_some_and(|sm| {
+                        sm.occluded(std::array::from_fn(|i| {
+                            wa * pa[i] + wb * pb[i] + wc * pc[i]
+                        }))
+                    });
+                    let (mut diffuse, mut spec) = (0.0, 0.0);
+                    if !in_shadow {
+                        diffuse = dot(n, l).max(0.0) as f32;
+                        spec = (dot(n, h).max(0.0) as f32).powf(mat.shininess) * mat.specular;
+                    }
                     let lit = mat.ambient + (1.0 - mat.ambient) * diffuse;
                     self.color[k] = mat.color.map(|c| (c * lit + spec).min(1.0));
                 }
@@ -205,6 +215,54 @@ impl Canvas {
             }
         }
         out
+    }
+}
+
+/// Depth of the shadow-casting geometry as seen from the light (a shadow map).
+pub struct ShadowMap {
+    cam: Camera,
+    depth: Vec<f64>,
+    bias: f64,
+}
+
+impl ShadowMap {
+    /// Render `caster` from the direction `light` (towards the light) over the box `lo..hi`
+    /// at `res × res` texels.
+    pub fn new(caster: &Mesh, light: [f64; 3], lo: [f64; 3], hi: [f64; 3], res: u32) -> Self {
+        let l = unit(light);
+        let hint = if l[2].abs() > 0.9 {
+            [0.0, 1.0, 0.0]
+        } else {
+            [0.0, 0.0, 1.0]
+        };
+        let mut cam = Camera::looking(l.map(|x| -x), hint);
+        cam.frame_box(lo, hi, (res, res), 1.0);
+        let mut c = Canvas::new(res, res, [0.0; 3], [0.0; 3]);
+        let mat = Material {
+            color: [0.0; 3],
+            ambient: 1.0,
+            specular: 0.0,
+            shininess: 1.0,
+        };
+        c.draw_mesh(&cam, caster, &mat, light, 1, None);
+        // Two texels of slack against self-shadowing ("acne").
+        let bias = 2.0 / cam.scale;
+        ShadowMap {
+            cam,
+            depth: c.depth,
+            bias,
+        }
+    }
+
+    /// Whether the world point `p` lies behind the caster as seen from the light.
+    pub fn occluded(&self, p: [f64; 3]) -> bool {
+        let q = self.cam.project(p);
+        let (w, h) = self.cam.size;
+        if q[0] < 0.0 || q[1] < 0.0 || q[0] >= w as f64 || q[1] >= h as f64 {
+            return false;
+        }
+        let k = (q[1] as u32 * w + q[0] as u32) as usize;
+        self.depth[k] < q[2] - self.bias
     }
 }
 
