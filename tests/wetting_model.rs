@@ -19,10 +19,12 @@ fn classifier(l0: f64) -> Classifier {
 
 #[test]
 fn calibration_factor_of_the_reference_sphere() {
-    let k = calibration_factor(&classifier(1e-4));
-    let k2 = calibration_factor(&classifier(2e-4));
+    let k = calibration_factor(&classifier(1e-4), false);
+    let k2 = calibration_factor(&classifier(2e-4), false);
     println!("k_cal = {k:.6} {k2:.6}");
     assert!((k - k2).abs() < 1e-9, "k_cal must be a lattice number");
+    let ks = calibration_factor(&classifier(1e-4), true);
+    println!("smoothed k_cal = {ks:.6}");
 }
 
 #[test]

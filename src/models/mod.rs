@@ -90,6 +90,7 @@ pub fn from_scenario(
                 energies,
                 w.calibrate,
                 w.heaviside_width,
+                w.smooth_curvature,
             ))]
         }
         _ => Vec::new(),

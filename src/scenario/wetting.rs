@@ -46,6 +46,10 @@ pub struct WettingSpec {
     /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
     /// drop shows the physical Laplace pressure (false: the paper's literal scale).
     pub calibrate: bool,
+    /// Average the curvature factor of eq. (37) over each surface particle's free-surface
+    /// neighbours (a deviation from the paper that removes the lattice noise of the
+    /// per-particle `<sin φ>`; false = the literal eq. 37).
+    pub smooth_curvature: bool,
 }
 
 impl Default for WettingSpec {
@@ -61,9 +65,10 @@ impl Default for WettingSpec {
             beta2: 0.8,
             marrone_h: 1.05,
             r_wn: 3.1,
-            r_pin: 1.5,
+            r_pin: 3.1,
             heaviside_width: 0.75,
             calibrate: true,
+            smooth_curvature: true,
         }
     }
 }

@@ -21,6 +21,15 @@ pub struct Curvature {
     pub clamped: bool,
 }
 
+impl Curvature {
+    /// No surface neighbours / not a surface particle: no force.
+    pub const NONE: Curvature = Curvature {
+        factor: 0.0,
+        mean_sin: f64::NAN,
+        clamped: false,
+    };
+}
+
 /// Eq. (37) factor of particle i at `p` with inward normal `n_in`, from the positions of its
 /// free-surface liquid neighbours within r_e^st (`surface_nbrs`); `l0` the spacing.
 pub fn curvature(
@@ -41,11 +50,7 @@ pub fn curvature(
         n += 1;
     }
     if n == 0 {
-        return Curvature {
-            factor: 0.0,
-            mean_sin: f64::NAN,
-            clamped: false,
-        };
+        return Curvature::NONE;
     }
     let mean_sin = sum_sin / n as f64;
     let clamped = mean_sin < MIN_MEAN_SIN;

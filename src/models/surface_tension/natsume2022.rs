@@ -11,9 +11,9 @@
 //! once on the reference lattice sphere by [`calibration_factor`], never per scenario.
 
 use super::classify::{Classifier, Local, WetClass};
-use super::ishii_sugii2012::curvature;
+use super::ishii_sugii2012::{Curvature, curvature};
 use super::kondo2007::PotentialConstants;
-use crate::kernel::LatticeConstants;
+use crate::kernel::{LatticeConstants, weight};
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
@@ -57,16 +57,24 @@ pub struct NatsumeForce {
     pub k_cal: f64,
     /// Dx of eq. (38) (0.75).
     pub heaviside_width: f64,
+    /// Average the curvature factor of eq. (37) over the free-surface neighbours.
+    pub smooth_curvature: bool,
 }
 
 impl NatsumeForce {
     /// Model for spacing `l0` with the given classifier (its α0 is recomputed on the lattice).
-    pub fn new(mut classifier: Classifier, energies: Energies, calibrate: bool, dx: f64) -> Self {
+    pub fn new(
+        mut classifier: Classifier,
+        energies: Energies,
+        calibrate: bool,
+        dx: f64,
+        smooth_curvature: bool,
+    ) -> Self {
         let l0 = classifier.l0;
         let pc = PotentialConstants::compute(l0, classifier.re_st);
         classifier.alpha0 = pc.alpha0;
         let k_cal = if calibrate {
-            calibration_factor(&classifier)
+            calibration_factor(&classifier, smooth_curvature)
         } else {
             1.0
         };
@@ -76,6 +84,7 @@ impl NatsumeForce {
             k: k_cal / (l0 * (pc.t_n - pc.t_e)),
             k_cal,
             heaviside_width: dx,
+            smooth_curvature,
         }
     }
 
@@ -113,25 +122,46 @@ impl NatsumeForce {
         c: &Cloud,
     ) -> (Vec<Vec3>, usize) {
         let (l0, re) = (self.classifier.l0, self.classifier.re_st);
-        let out: Vec<(Vec3, bool)> = (0..locals.len())
+        let surface_nbrs = |i: usize| {
+            let p = c.pos[i];
+            all(i).iter().map(|&j| j as usize).filter(move |&j| {
+                j < locals.len()
+                    && j != i
+                    && locals[j].class.is_surface()
+                    && (c.pos[j] - p).norm() <= re
+            })
+        };
+        let k: Vec<Curvature> = (0..locals.len())
+            .into_par_iter()
+            .map(|i| {
+                if !locals[i].class.is_surface() {
+                    return Curvature::NONE;
+                }
+                let nbrs = surface_nbrs(i).map(|j| c.pos[j]);
+                curvature(&c.pos[i], &locals[i].n_in(), nbrs, l0)
+            })
+            .collect();
+        let forces = (0..locals.len())
             .into_par_iter()
             .map(|i| {
                 let Some(f) = self.potential_force(&locals[i]) else {
-                    return (Vec3::zeros(), false);
+                    return Vec3::zeros();
                 };
-                let p = c.pos[i];
-                let nbrs = all(i).iter().map(|&j| j as usize).filter(|&j| {
-                    j < locals.len()
-                        && j != i
-                        && locals[j].class.is_surface()
-                        && (c.pos[j] - p).norm() <= re
-                });
-                let k = curvature(&p, &locals[i].n_in(), nbrs.map(|j| c.pos[j]), l0);
-                (f * k.factor, k.clamped)
+                if !self.smooth_curvature {
+                    return f * k[i].factor;
+                }
+                // Deviation (see the module doc): the factor of eq. (37) averaged over i and
+                // its free-surface neighbours with the kernel weight of eq. (4).
+                let (mut sum, mut wsum) = (k[i].factor, 1.0);
+                for j in surface_nbrs(i) {
+                    let w = weight((c.pos[j] - c.pos[i]).norm(), re);
+                    sum += w * k[j].factor;
+                    wsum += w;
+                }
+                f * (sum / wsum)
             })
             .collect();
-        let clamped = out.iter().filter(|o| o.1).count();
-        (out.into_iter().map(|o| o.0).collect(), clamped)
+        (forces, k.iter().filter(|k| k.clamped).count())
     }
 }
 
@@ -172,7 +202,7 @@ pub const REFERENCE_SPHERE_RADIUS: f64 = 10.0;
 /// no wall, static), with `p_eff = Σ_surface (F^surf_i · n^in_i) V0 / (4π R²)` and R the
 /// volume-equivalent radius (METHOD §7.6, §12.4). A pure lattice number: it does not depend
 /// on l0 or γ_l, only on the detection parameters.
-pub fn calibration_factor(classifier: &Classifier) -> f64 {
+pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f64 {
     let mut cl = *classifier;
     let l0 = 1.0;
     let scale = 1.0 / classifier.l0;
@@ -226,6 +256,7 @@ pub fn calibration_factor(classifier: &Classifier) -> f64 {
             }),
         k_cal: 1.0,
         heaviside_width: 0.75,
+        smooth_curvature,
     };
     let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);
     let r_eq = (3.0 * pos.len() as f64 / (4.0 * std::f64::consts::PI)).cbrt();
