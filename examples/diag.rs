@@ -62,8 +62,14 @@ fn main() {
                 .map(|i| sim.particles.press[i])
                 .collect();
             let pc = core.iter().sum::<f64>() / core.len().max(1) as f64;
-            let pmax = sim.particles.press[..nf].iter().cloned().fold(0.0f64, f64::max);
-            println!("clamp {} pmax {pmax:.1} p_core {:.1} Pa", sim.surface.clamped, pc);
+            let pmax = sim.particles.press[..nf]
+                .iter()
+                .cloned()
+                .fold(0.0f64, f64::max);
+            println!(
+                "clamp {} pmax {pmax:.1} p_core {:.1} Pa",
+                sim.surface.clamped, pc
+            );
             if prof {
                 profile(&sim);
             }

@@ -1,5 +1,7 @@
-//! Measurements taken during a run (surge front, fluid extent).
+//! Measurements taken during a run: surge front, fluid extent, and the contact angle of a
+//! drop on a plate by three methods (θ/2 eq. 46, spherical-cap fit, volume-consistent).
 
+use crate::particles::Vec3;
 use crate::step::Simulation;
 
 /// Surge-front position: largest x of a liquid particle centre + l0/2 [m] (the particle's
@@ -34,13 +36,77 @@ pub fn contact_angle_half_deg(
     if liquid.is_empty() {
         return None;
     }
+    let z_max = liquid.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+    let a = contact_radius(liquid, l0)?;
+    let h = z_max - wall_top_z;
+    Some((2.0 * (h / a).atan()).to_degrees())
+}
+
+/// The largest connected group of points (link distance `link`): the drop without its
+/// splashed satellites, so that a lone particle does not set the drop height.
+pub fn main_body(pos: &[Vec3], link: f64) -> Vec<usize> {
+    use std::collections::HashMap;
+    let key = |p: &Vec3| {
+        (
+            (p.x / link).floor() as i64,
+            (p.y / link).floor() as i64,
+            (p.z / link).floor() as i64,
+        )
+    };
+    let mut cells: HashMap<(i64, i64, i64), Vec<usize>> = HashMap::new();
+    for (i, p) in pos.iter().enumerate() {
+        cells.entry(key(p)).or_default().push(i);
+    }
+    let mut label = vec![usize::MAX; pos.len()];
+    let mut best: Vec<usize> = Vec::new();
+    for start in 0..pos.len() {
+        if label[start] != usize::MAX {
+            continue;
+        }
+        let mut group = vec![start];
+        label[start] = start;
+        let mut k = 0;
+        while k < group.len() {
+            let i = group[k];
+            k += 1;
+            let (cx, cy, cz) = key(&pos[i]);
+            for dz in -1..=1 {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        for &j in cells
+                            .get(&(cx + dx, cy + dy, cz + dz))
+                            .into_iter()
+                            .flatten()
+                        {
+                            if label[j] == usize::MAX && (pos[j] - pos[i]).norm() <= link {
+                                label[j] = start;
+                                group.push(j);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        if group.len() > best.len() {
+            best = group;
+        }
+    }
+    best.sort_unstable();
+    best
+}
+
+/// Contact radius a [m] of the θ/2 protocol (METHOD §10.1): mean over 36 azimuth bins of the
+/// outermost first-layer particle's distance from the vertical centroid axis, + l0/2.
+pub fn contact_radius(liquid: &[Vec3], l0: f64) -> Option<f64> {
+    if liquid.is_empty() {
+        return None;
+    }
     let n = liquid.len() as f64;
     let (cx, cy) = (
         liquid.iter().map(|p| p.x).sum::<f64>() / n,
         liquid.iter().map(|p| p.y).sum::<f64>() / n,
     );
     let z_min = liquid.iter().map(|p| p.z).fold(f64::MAX, f64::min);
-    let z_max = liquid.iter().map(|p| p.z).fold(f64::MIN, f64::max);
     const BINS: usize = 36;
     let mut outer = [f64::NAN; BINS];
     for p in liquid.iter().filter(|p| p.z < z_min + 0.5 * l0) {
@@ -56,7 +122,102 @@ pub fn contact_angle_half_deg(
     if filled.is_empty() {
         return None;
     }
-    let a = filled.iter().sum::<f64>() / filled.len() as f64 + 0.5 * l0;
-    let h = z_max - wall_top_z;
-    Some((2.0 * (h / a).atan()).to_degrees())
+    Some(filled.iter().sum::<f64>() / filled.len() as f64 + 0.5 * l0)
+}
+
+/// Volume of a spherical cap of base radius `a` and contact angle `theta` [rad]:
+/// `π a³ (2 − 3 cos θ + cos³ θ) / (3 sin³ θ)`.
+pub fn cap_volume(a: f64, theta: f64) -> f64 {
+    let (c, s) = (theta.cos(), theta.sin());
+    std::f64::consts::PI * a.powi(3) * (2.0 - 3.0 * c + c * c * c) / (3.0 * s.powi(3))
+}
+
+/// Volume-consistent contact angle [degrees]: the cap with the measured base radius `a` that
+/// holds the liquid volume `v` (cap volume grows monotonically with θ; bisection).
+pub fn contact_angle_volume_deg(v: f64, a: f64) -> Option<f64> {
+    if !(v > 0.0 && a > 0.0) {
+        return None;
+    }
+    let (mut lo, mut hi) = (1e-4, std::f64::consts::PI - 1e-4);
+    if cap_volume(a, hi) < v {
+        return Some(hi.to_degrees());
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if cap_volume(a, mid) < v {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    Some((0.5 * (lo + hi)).to_degrees())
+}
+
+/// Least-squares sphere through `pts` (algebraic fit `|x|² + D·x + F = 0`): (centre, radius).
+pub fn fit_sphere(pts: &[Vec3]) -> Option<(Vec3, f64)> {
+    if pts.len() < 4 {
+        return None;
+    }
+    let mut ata = nalgebra::Matrix4::<f64>::zeros();
+    let mut atb = nalgebra::Vector4::<f64>::zeros();
+    for p in pts {
+        let row = nalgebra::Vector4::new(p.x, p.y, p.z, 1.0);
+        ata += row * row.transpose();
+        atb += row * (-p.norm_squared());
+    }
+    let s = ata.cholesky()?.solve(&atb);
+    let c = Vec3::new(-0.5 * s[0], -0.5 * s[1], -0.5 * s[2]);
+    let r2 = c.norm_squared() - s[3];
+    (r2 > 0.0).then(|| (c, r2.sqrt()))
+}
+
+/// Contact angle from a sphere fitted to the drop's free-surface particles above the
+/// contact-line region (z > plane + 1.5 l0), METHOD §10.1 protocol for the plane: the wall
+/// surface is `wall_top_z + l0/2`; the particle centres lie l0/2 inside the liquid surface,
+/// so l0/2 is added to the fitted radius. `cos θ = −(z_c − z_plane)/R`.
+pub fn contact_angle_fit_deg(surface: &[Vec3], wall_top_z: f64, l0: f64) -> Option<f64> {
+    let plane = wall_top_z + 0.5 * l0;
+    let pts: Vec<Vec3> = surface
+        .iter()
+        .copied()
+        .filter(|p| p.z > plane + 1.5 * l0)
+        .collect();
+    let (c, r) = fit_sphere(&pts)?;
+    let cos = (-(c.z - plane) / (r + 0.5 * l0)).clamp(-1.0, 1.0);
+    Some(cos.acos().to_degrees())
+}
+
+/// The three contact angles of a drop on a horizontal plate [degrees] (None where not
+/// measurable), and the geometry they come from.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ContactAngles {
+    /// θ/2 method, eq. (46) with l the contact diameter (A23).
+    pub half: Option<f64>,
+    /// Spherical-cap fit to the surface particles.
+    pub fit: Option<f64>,
+    /// Cap of the measured base radius holding the particle volume N l0³.
+    pub volume: Option<f64>,
+}
+
+/// Measure a drop from its liquid positions, a surface flag per liquid particle, the top
+/// wall-layer centre height and l0. Only the main body (link 1.5 l0) counts.
+pub fn contact_angles(
+    liquid: &[Vec3],
+    surface: &[bool],
+    wall_top_z: f64,
+    l0: f64,
+) -> ContactAngles {
+    let body = main_body(liquid, 1.5 * l0);
+    let pos: Vec<Vec3> = body.iter().map(|&i| liquid[i]).collect();
+    let surf: Vec<Vec3> = body
+        .iter()
+        .filter(|&&i| surface.get(i).copied().unwrap_or(false))
+        .map(|&i| liquid[i])
+        .collect();
+    let a = contact_radius(&pos, l0);
+    ContactAngles {
+        half: contact_angle_half_deg(&pos, wall_top_z, l0),
+        fit: contact_angle_fit_deg(&surf, wall_top_z, l0),
+        volume: a.and_then(|a| contact_angle_volume_deg(pos.len() as f64 * l0.powi(3), a)),
+    }
 }

@@ -1,6 +1,7 @@
 //! Running a scenario to the end with its outputs: frames (VTU + PVD), series.csv and
 //! summary.json, progress, Ctrl-C and divergence handling.
 
+pub mod equilibrium;
 pub mod progress;
 pub mod summary;
 
@@ -72,7 +73,10 @@ pub struct RunOutcome {
 impl RunOutcome {
     /// Whether the run completed (or was interrupted by the user) without diverging.
     pub fn ok(&self) -> bool {
-        self.summary.status == "completed" || self.summary.status == "interrupted"
+        matches!(
+            self.summary.status.as_str(),
+            "completed" | "interrupted" | "equilibrium"
+        )
     }
 }
 
@@ -142,6 +146,13 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     if sc.measure.surge_front {
         columns.push("surge_front_m".into());
     }
+    if sc.measure.contact_angle {
+        for c in ANGLE_KEYS {
+            columns.push(c.into());
+        }
+    }
+    let wall_top = wall_top_z(&sim);
+    let mut monitor = equilibrium::Monitor::default();
     let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
 
     let mut summary = Summary {
@@ -221,7 +232,21 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             if sc.measure.surge_front {
                 row.push(measure::surge_front(&sim));
             }
+            if sc.measure.contact_angle {
+                let a = drop_angles(&sim, wall_top);
+                monitor.push(sim.time, sim.kinetic_energy(), a);
+                row.extend([a.half, a.fit, a.volume].map(|v| v.unwrap_or(f64::NAN)));
+            }
             series.row(&row).map_err(write_err(&series_path))?;
+            if sc.measure.equilibrium && monitor.settled(&sc.measure, sim.time) {
+                status = "equilibrium";
+                message = Some(format!(
+                    "stopped at equilibrium at t = {:.4} s (step {})",
+                    sim.time, sim.steps
+                ));
+                prog.update(sim.steps, sim.time);
+                break;
+            }
         }
         if frame_dt > 0.0 && sim.time >= next_frame - 1e-12 {
             frames.write(&sim)?;
@@ -262,8 +287,53 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             .measurements
             .insert("surge_front_m".into(), measure::surge_front(&sim));
     }
+    if sc.measure.contact_angle {
+        let a = monitor.final_angles(sc.measure.equilibrium_window);
+        for (k, v) in ANGLE_KEYS.iter().zip([a.half, a.fit, a.volume]) {
+            if let Some(v) = v {
+                summary.measurements.insert(k.to_string(), v);
+            }
+        }
+    }
+    if let Ok(Some(w)) = sc.resolve_wetting()
+        && let Some(y) = w.young_angle_deg
+    {
+        summary.measurements.insert("young_angle_deg".into(), y);
+    }
     summary.write(&dir.join("summary.json"))?;
     Ok(RunOutcome { dir, summary })
+}
+
+/// series.csv / summary.json keys of the three contact angles.
+pub const ANGLE_KEYS: [&str; 3] = [
+    "contact_angle_half_deg",
+    "contact_angle_fit_deg",
+    "contact_angle_volume_deg",
+];
+
+/// Centre height of the top wall layer (horizontal plate), None without walls.
+fn wall_top_z(sim: &Simulation) -> Option<f64> {
+    let p = &sim.particles;
+    (p.n_fluid()..p.len())
+        .filter(|&i| p.kind[i] == Kind::Wall)
+        .map(|i| p.pos[i].z)
+        .reduce(f64::max)
+}
+
+/// The drop's contact angles now; surface particles from the wetting classification, else
+/// the PPE free surface. The final averages are over the last `[measure]
+/// equilibrium_window` (METHOD §10.1: average over the end of the run).
+fn drop_angles(sim: &Simulation, wall_top: Option<f64>) -> measure::ContactAngles {
+    let Some(z) = wall_top else {
+        return measure::ContactAngles::default();
+    };
+    let nf = sim.particles.n_fluid();
+    let surface: Vec<bool> = if sim.surface.class.len() == nf {
+        sim.surface.class.iter().map(|c| c.is_surface()).collect()
+    } else {
+        sim.free_surface[..nf.min(sim.free_surface.len())].to_vec()
+    };
+    measure::contact_angles(&sim.particles.pos[..nf], &surface, z, sim.radii.l0)
 }
 
 /// Frame writer: `frames/solid.vtu` once, `frames/fluid_NNNNNN.vtu` per frame, `run.pvd`.

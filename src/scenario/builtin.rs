@@ -3,7 +3,7 @@
 use super::{Material, Scenario, ScenarioError};
 
 /// Name of the scenario `nureru run` uses without an argument.
-pub const DEFAULT: &str = "dam-break";
+pub const DEFAULT: &str = "glass-coarse";
 
 /// (name, TOML text) of every built-in scenario.
 pub const SCENARIOS: &[(&str, &str)] = &[
@@ -15,6 +15,21 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     (
         "hydrostatic",
         include_str!("../../scenarios/hydrostatic.toml"),
+    ),
+    ("glass", include_str!("../../scenarios/glass.toml")),
+    ("nylon", include_str!("../../scenarios/nylon.toml")),
+    ("paraffin", include_str!("../../scenarios/paraffin.toml")),
+    (
+        "glass-coarse",
+        include_str!("../../scenarios/glass-coarse.toml"),
+    ),
+    (
+        "nylon-coarse",
+        include_str!("../../scenarios/nylon-coarse.toml"),
+    ),
+    (
+        "paraffin-coarse",
+        include_str!("../../scenarios/paraffin-coarse.toml"),
     ),
 ];
 

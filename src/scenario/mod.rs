@@ -282,11 +282,38 @@ pub struct OutputSpec {
 }
 
 /// `[measure]`.
-#[derive(Debug, Clone, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MeasureSpec {
     /// Record the surge-front position (largest x of the liquid, + l0/2) in series.csv.
     pub surge_front: bool,
+    /// Record the drop's contact angle (θ/2, cap fit, volume; horizontal plate) in series.csv.
+    pub contact_angle: bool,
+    /// Stop the run at equilibrium (needs `contact_angle`): the means of the kinetic energy
+    /// and of the θ/2 angle over two consecutive windows agree within the tolerances.
+    pub equilibrium: bool,
+    /// Length of one averaging window [s].
+    pub equilibrium_window: f64,
+    /// Largest change of the window-mean θ/2 angle [degrees].
+    pub equilibrium_angle_tol: f64,
+    /// Largest relative change of the window-mean kinetic energy.
+    pub equilibrium_energy_tol: f64,
+    /// Never stop before this simulated time [s].
+    pub equilibrium_min_time: f64,
+}
+
+impl Default for MeasureSpec {
+    fn default() -> Self {
+        Self {
+            surge_front: false,
+            contact_angle: false,
+            equilibrium: false,
+            equilibrium_window: 0.02,
+            equilibrium_angle_tol: 1.0,
+            equilibrium_energy_tol: 0.25,
+            equilibrium_min_time: 0.05,
+        }
+    }
 }
 
 /// Per-particle fields a frame may contain.

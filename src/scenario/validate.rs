@@ -169,6 +169,17 @@ pub fn validate(sc: &Scenario) -> Check {
         ));
     }
 
+    let m = &sc.measure;
+    if m.equilibrium && !m.contact_angle {
+        return Err((
+            "measure.equilibrium".into(),
+            "needs `contact_angle = true` (equilibrium is judged on the angle)".into(),
+        ));
+    }
+    positive("measure.equilibrium_window", m.equilibrium_window)?;
+    positive("measure.equilibrium_angle_tol", m.equilibrium_angle_tol)?;
+    positive("measure.equilibrium_energy_tol", m.equilibrium_energy_tol)?;
+    non_negative("measure.equilibrium_min_time", m.equilibrium_min_time)?;
     super::wetting::validate(sc, n.re_lap.max(n.re_grad).max(n.re_nd))?;
     if sc.geometry.is_empty() {
         return Err((
