@@ -78,6 +78,9 @@ enum Command {
     Mesh(nureru::mesh::cli::MeshArgs),
     /// Render pictures (PNG, or an animated GIF) of a run's frames.
     Render(nureru::render::cli::RenderArgs),
+    /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
+    /// writes sweep.csv, sweep.md and sweep.png.
+    Sweep(nureru::sweep::SweepArgs),
 }
 
 #[derive(Subcommand)]
@@ -102,6 +105,16 @@ fn main() -> ExitCode {
 
 fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
+        Command::Sweep(args) => {
+            ctrlc::set_handler(|| {
+                run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)
+            })
+            .ok();
+            let (dir, cases) = nureru::sweep::run_sweep(&args)?;
+            print!("{}", nureru::sweep::markdown(&cases));
+            println!("output: {}", dir.display());
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Mesh(args) => args.run().map(|()| ExitCode::SUCCESS),
         Command::Render(args) => args.run().map(|()| ExitCode::SUCCESS),
         Command::Materials { liquid, json } => {

@@ -28,7 +28,10 @@ pub const NURERU_OUTPUTS: &[&str] = &[
     "frames/",
     "plots/",
     "meshes/",
-    "renders/",
+    "render/",
+    "sweep.csv",
+    "sweep.md",
+    "sweep.png",
 ];
 
 /// Name of the frame subdirectory created inside every output directory.
@@ -258,11 +261,11 @@ mod tests {
         fs::create_dir_all(out.join("plots").join("sub")).unwrap();
         fs::create_dir_all(out.join("notes")).unwrap();
         fs::create_dir_all(out.join("meshes")).unwrap();
-        fs::create_dir_all(out.join("renders")).unwrap();
+        fs::create_dir_all(out.join("render")).unwrap();
         for f in ["summary.json", "series.csv", "run.pvd", "report.html"] {
             fs::write(out.join(f), b"old").unwrap();
         }
-        fs::write(out.join("renders").join("r.png"), b"old").unwrap();
+        fs::write(out.join("render").join("r.png"), b"old").unwrap();
         fs::write(out.join("frames").join("frame_000000.vtu"), b"old").unwrap();
         fs::write(out.join("plots").join("sub").join("p.svg"), b"old").unwrap();
         fs::write(out.join("my-notes.txt"), b"keep me").unwrap();
@@ -279,7 +282,7 @@ mod tests {
             "report.html",
             "plots",
             "meshes",
-            "renders",
+            "render",
         ] {
             assert!(!out.join(gone).exists(), "{gone} should be removed");
         }

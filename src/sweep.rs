@@ -1,0 +1,269 @@
+//! `nureru sweep`: the paper's Fig. 7 in one command (METHOD §10.1, §12.6). For each Young
+//! angle θ it builds the purely dispersive synthetic solid of METHOD §12.6, runs the 4.1 drop
+//! with each wetting model to equilibrium, and writes `sweep.csv`, `sweep.md` and `sweep.png`
+//! (measured against theoretical angle, both models, the y = x line).
+
+use crate::plot::{SweepPoint, sweep_plot};
+use crate::run::{self, RunOptions};
+use crate::scenario::Scenario;
+use anyhow::{Context, Result, bail};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Command-line options of `nureru sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    /// Particle spacing [m] (the paper's 1e-4 by default); dt scales as l0^1.5 from 1e-5 s.
+    #[arg(long, conflicts_with = "coarse")]
+    pub l0: Option<f64>,
+    /// Coarse quick look: l0 = 0.15 mm.
+    #[arg(long)]
+    pub coarse: bool,
+    /// Young angles [degrees], comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "30,40,50,60,70,80,90,100,110,120,130,140,150"
+    )]
+    pub angles: Vec<f64>,
+    /// Models, comma-separated (natsume, kondo).
+    #[arg(long, value_delimiter = ',', default_value = "natsume,kondo")]
+    pub models: Vec<String>,
+    /// Runs at the same time (they share the thread pool).
+    #[arg(long, short = 'j', default_value_t = 2)]
+    pub jobs: usize,
+    /// Simulated time limit of each run [s] (runs stop earlier at equilibrium).
+    #[arg(long, default_value_t = 1.0)]
+    pub end_time: f64,
+    /// Output directory (default: runs/sweep, then -2, -3, ...).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Replace nureru's files in an existing --out directory.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// One finished case.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// Model name.
+    pub model: String,
+    /// Young angle [degrees].
+    pub young: f64,
+    /// θ/2, fit and volume angles [degrees] (NaN when not measured).
+    pub half: f64,
+    /// Cap-fit angle.
+    pub fit: f64,
+    /// Volume-consistent angle.
+    pub volume: f64,
+    /// Steps run.
+    pub steps: u64,
+    /// Wall time [s].
+    pub wall_s: f64,
+    /// Run status.
+    pub status: String,
+}
+
+impl Case {
+    /// (θ_half − θ_Y) / θ_Y (METHOD §10.1).
+    pub fn rel_error_half(&self) -> f64 {
+        (self.half - self.young) / self.young
+    }
+}
+
+/// The 4.1 drop on the synthetic solid of Young angle `theta` at spacing `l0`.
+pub fn scenario_text(model: &str, theta: f64, l0: f64, end_time: f64) -> String {
+    let dt = 1e-5 * (l0 / 1e-4).powf(1.5);
+    let count = (0.01 / l0).round() as u32;
+    format!(
+        "name = \"sweep-{model}-{theta:03.0}\"\n\
+         description = \"sweep case: {model} on the synthetic solid of Young angle {theta} deg\"\n\
+         [numerics]\nl0 = {l0:e}\ndt = {dt:e}\nend_time = {end_time:e}\ngravity = [0.0, 0.0, -9.81]\n\
+         [fluid]\nmaterial = \"water\"\n\
+         [wetting]\nmodel = \"{model}\"\nyoung_angle_deg = {theta:e}\n\
+         [measure]\ncontact_angle = true\nequilibrium = true\n\
+         [[geometry]]\ntype = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n\
+         [[geometry]]\ntype = \"plate\"\ncenter = [0.0, 0.0, {z:e}]\ncount = [{count}, {count}]\nwall_layers = 1\ndummy_layers = 3\n\
+         [domain]\nmargin = 20.0\n\
+         [output]\nframe_interval = 0.05\nseries_every = 20\n",
+        z = -l0
+    )
+}
+
+/// Run the sweep; returns the cases in (model, angle) order.
+pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
+    let l0 = if args.coarse {
+        1.5e-4
+    } else {
+        args.l0.unwrap_or(1e-4)
+    };
+    if !(l0 > 0.0 && l0 <= 5e-4) {
+        bail!("--l0 must be in (0, 5e-4] m, got {l0}");
+    }
+    if let Some(t) = args.angles.iter().find(|t| !(**t > 0.0 && **t < 180.0)) {
+        bail!("--angles: {t} is not in (0, 180) degrees");
+    }
+    if let Some(m) = args
+        .models
+        .iter()
+        .find(|m| !["natsume", "kondo"].contains(&m.as_str()))
+    {
+        bail!("--models: unknown model `{m}`; known: natsume, kondo");
+    }
+    let dir = crate::io::outdir::prepare_output_dir(
+        args.out.as_deref(),
+        Path::new("runs"),
+        "sweep",
+        args.force,
+    )?;
+    let todo: Vec<(String, f64)> = args
+        .models
+        .iter()
+        .flat_map(|m| args.angles.iter().map(move |&t| (m.clone(), t)))
+        .collect();
+    let bar = indicatif::ProgressBar::new(todo.len() as u64).with_style(
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} cases, {elapsed} ({msg})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let queue = Mutex::new(todo.iter().enumerate());
+    let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..args.jobs.max(1) {
+            s.spawn(|| {
+                loop {
+                    let Some((k, (model, theta))) =
+                        queue.lock().map(|mut q| q.next()).ok().flatten()
+                    else {
+                        break;
+                    };
+                    let r = run_case(&dir, model, *theta, l0, args.end_time);
+                    bar.inc(1);
+                    bar.set_message(format!("{model} {theta}°"));
+                    if let Ok(mut d) = done.lock() {
+                        d.push((k, r));
+                    }
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    let mut done = done.into_inner().unwrap_or_default();
+    done.sort_by_key(|d| d.0);
+    let cases: Vec<Case> = done.into_iter().map(|(_, r)| r).collect::<Result<_>>()?;
+    write_outputs(&dir, &cases)?;
+    Ok((dir, cases))
+}
+
+fn run_case(dir: &Path, model: &str, theta: f64, l0: f64, end: f64) -> Result<Case> {
+    let text = scenario_text(model, theta, l0, end);
+    let name = format!("{model}-{theta:03.0}");
+    let sc = Scenario::from_toml(&text, &format!("{name}.toml"))?;
+    let opts = RunOptions {
+        out: Some(dir.join(&name)),
+        runs_dir: dir.to_path_buf(),
+        force: true,
+        steps: None,
+        end_time: None,
+        allow_unstable_dt: false,
+        quiet: true,
+    };
+    let out = run::run(sc, &opts).with_context(|| format!("sweep case {name}"))?;
+    let m = &out.summary.measurements;
+    let get = |k: &str| m.get(k).copied().unwrap_or(f64::NAN);
+    Ok(Case {
+        model: model.to_string(),
+        young: theta,
+        half: get("contact_angle_half_deg"),
+        fit: get("contact_angle_fit_deg"),
+        volume: get("contact_angle_volume_deg"),
+        steps: out.summary.steps,
+        wall_s: out.summary.wall_time_s,
+        status: out.summary.status.clone(),
+    })
+}
+
+/// Mean |relative error| and the signed relative error of largest magnitude, per model.
+pub fn errors(cases: &[Case], model: &str) -> Option<(f64, f64)> {
+    let e: Vec<f64> = cases
+        .iter()
+        .filter(|c| c.model == model && c.half.is_finite())
+        .map(Case::rel_error_half)
+        .collect();
+    if e.is_empty() {
+        return None;
+    }
+    let mean = e.iter().map(|x| x.abs()).sum::<f64>() / e.len() as f64;
+    let max = e
+        .iter()
+        .copied()
+        .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+    Some((mean, max))
+}
+
+fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
+    let mut csv = String::from(
+        "model,young_angle_deg,contact_angle_half_deg,contact_angle_fit_deg,contact_angle_volume_deg,rel_error_half,steps,wall_s\n",
+    );
+    for c in cases {
+        writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{}",
+            c.model,
+            c.young,
+            c.half,
+            c.fit,
+            c.volume,
+            c.rel_error_half(),
+            c.steps,
+            c.wall_s
+        )?;
+    }
+    crate::io::write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
+    crate::io::write_atomic(&dir.join("sweep.md"), markdown(cases).as_bytes())?;
+    let pts: Vec<SweepPoint> = cases
+        .iter()
+        .map(|c| SweepPoint {
+            model: c.model.clone(),
+            young_deg: c.young,
+            measured_deg: c.half,
+        })
+        .collect();
+    sweep_plot(&pts, &dir.join("sweep.png"))?;
+    Ok(())
+}
+
+/// The Markdown table of `sweep.md`.
+pub fn markdown(cases: &[Case]) -> String {
+    let mut s = String::from(
+        "| model | θ Young [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in cases {
+        let _ = writeln!(
+            s,
+            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:+.1} % | {} | {} |",
+            c.model,
+            c.young,
+            c.half,
+            c.fit,
+            c.volume,
+            100.0 * c.rel_error_half(),
+            c.steps,
+            c.status
+        );
+    }
+    let mut models: Vec<&str> = cases.iter().map(|c| c.model.as_str()).collect();
+    models.dedup();
+    s.push('\n');
+    for m in models {
+        if let Some((mean, max)) = errors(cases, m) {
+            let _ = writeln!(
+                s,
+                "- {m}: mean |relative error| {:.1} %, largest {:+.1} %",
+                100.0 * mean,
+                100.0 * max
+            );
+        }
+    }
+    s
+}
