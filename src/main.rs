@@ -185,24 +185,8 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 quiet,
             };
             let outcome = run::run(sc, &opts)?;
-            let s = &outcome.summary;
-            eprintln!(
-                "{}: {} — {} fluid / {} wall / {} dummy particles, {} steps, {:.4e} s simulated in {:.1} s ({:.2} ms/step median, {:.1} PPE iterations mean, peak {:.0} MB)",
-                s.scenario,
-                s.status,
-                s.particles.fluid,
-                s.particles.wall,
-                s.particles.dummy,
-                s.steps,
-                s.sim_time_s,
-                s.wall_time_s,
-                s.ms_per_step.median,
-                s.ppe_iterations.mean,
-                s.peak_memory_mb.unwrap_or(0.0)
-            );
-            if let Some(m) = &s.message {
-                eprintln!("{m}");
-            }
+            let summary = serde_json::to_value(&outcome.summary).unwrap_or_default();
+            eprint!("{}", nureru::report::human_summary(&summary, &outcome.dir));
             println!("output: {}", outcome.dir.display());
             Ok(if outcome.ok() {
                 ExitCode::SUCCESS

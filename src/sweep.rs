@@ -131,12 +131,11 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     std::thread::scope(|s| {
         for _ in 0..args.jobs.max(1) {
             s.spawn(|| {
-                loop {
-                    let Some((k, (model, theta))) =
-                        queue.lock().map(|mut q| q.next()).ok().flatten()
-                    else {
-                        break;
-                    };
+                // The guard is moved into `map` and dropped there: the lock is not held
+                // while the case runs.
+                while let Some((k, (model, theta))) =
+                    queue.lock().map(|mut q| q.next()).ok().flatten()
+                {
                     let r = run_case(&dir, model, *theta, l0, args.end_time);
                     bar.inc(1);
                     bar.set_message(format!("{model} {theta}°"));

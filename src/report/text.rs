@@ -89,6 +89,17 @@ pub fn human_summary(summary_json: &Value, run_dir: &Path) -> String {
         steps += &format!(" ({ms:.2} ms/step median)");
     }
     line("steps", steps);
+    let cost: Vec<String> = [
+        num(v, &["ppe_iterations", "mean"])
+            .map(|i| format!("{i:.1} PPE iterations per step (mean)")),
+        num(v, &["peak_memory_mb"]).map(|m| format!("peak memory {m:.0} MB")),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    if !cost.is_empty() {
+        line("cost", cost.join(", "));
+    }
     let angles: Vec<String> = ANGLE_KEYS
         .iter()
         .filter_map(|(k, name)| num(v, &[k]).map(|a| format!("{name} {a:.1}°")))

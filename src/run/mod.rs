@@ -180,6 +180,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let frame_dt = sc.output.frame_interval;
     let mut next_frame = frame_dt;
     let started = Instant::now();
+    let fluid_at_start = sim.particles.n_fluid();
     let mut status = "completed";
     let mut message = None;
     while sim.steps < total {
@@ -231,6 +232,20 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             ];
             if sc.measure.surge_front {
                 row.push(measure::surge_front(&sim));
+            }
+            if sc.measure.contact_angle && 2 * sim.particles.n_fluid() < fluid_at_start {
+                // A drop that lost half its liquid is no longer the drop being measured: the
+                // wetting forces threw it off the plate. An equilibrium of the remnant would
+                // be a false result, so the run stops as failed.
+                status = "diverged";
+                message = Some(format!(
+                    "the drop lost {} of its {fluid_at_start} particles by t = {:.4e} s (step {}): \
+                     the liquid left the plate and the domain, so no contact angle is measured",
+                    fluid_at_start - sim.particles.n_fluid(),
+                    sim.time,
+                    sim.steps
+                ));
+                break;
             }
             if sc.measure.contact_angle {
                 let a = drop_angles(&sim, wall_top);
