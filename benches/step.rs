@@ -21,12 +21,16 @@ fn case(name: &str, overrides: &[&str]) -> Simulation {
 }
 
 fn report(label: &str, stats: &[StepStats]) {
+    if stats.is_empty() {
+        return; // the group was filtered out on the command line
+    }
     let n = stats.len().max(1) as f64;
     let mean = |f: fn(&StepStats) -> f64| stats.iter().map(f).sum::<f64>() / n;
     println!(
-        "{label}: neighbours {:.2} ms, explicit {:.2} ms, assembly {:.2} ms, solve {:.2} ms ({:.1} iterations, {:.0} rows, {:.0} nnz), correction {:.2} ms",
+        "{label}: neighbours {:.2} ms, explicit {:.2} ms (surface model {:.2} ms), assembly {:.2} ms, solve {:.2} ms ({:.1} iterations, {:.0} rows, {:.0} nnz), correction {:.2} ms",
         mean(|s| s.neighbours_ms),
         mean(|s| s.explicit_ms),
+        mean(|s| s.surface_ms),
         mean(|s| s.assembly_ms),
         mean(|s| s.solve_ms),
         mean(|s| s.ppe_iterations as f64),
@@ -65,7 +69,28 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
     report(label, &stats);
 }
 
+/// The paper's glass drop (4.1, l0 = 0.1 mm) with each wetting model: the per-step cost the
+/// wetting issue asks for (paper: 171 ms proposed vs 92 ms Kondo on a GPU). The drop is
+/// advanced past its first impulsive steps before timing.
+fn bench_wetting(c: &mut Criterion) {
+    let mut g = c.benchmark_group("glass-paper");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    for model in ["kondo", "natsume"] {
+        let mut sim = case("glass", &[&format!("wetting.model=\"{model}\"")]);
+        for _ in 0..45 {
+            sim.step().expect("stable warm-up");
+        }
+        let mut stats = Vec::new();
+        g.bench_function(model, |b| {
+            b.iter(|| stats.push(sim.step().expect("stable")))
+        });
+        report(&format!("glass-paper/{model}"), &stats);
+    }
+    g.finish();
+}
+
 fn benches(c: &mut Criterion) {
+    bench_wetting(c);
     bench_case(c, "droplet-paper", "droplet-paper", &[]);
     bench_case(
         c,

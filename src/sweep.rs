@@ -117,6 +117,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
         "sweep",
         args.force,
     )?;
+    // The directory holds one run directory per case, not frames of its own.
+    let _ = std::fs::remove_dir(dir.join(crate::io::outdir::FRAMES_DIR));
     let todo: Vec<(String, f64)> = args
         .models
         .iter()
@@ -182,11 +184,17 @@ fn run_case(dir: &Path, model: &str, theta: f64, l0: f64, end: f64) -> Result<Ca
     })
 }
 
-/// Mean |relative error| and the signed relative error of largest magnitude, per model.
+/// Whether a case ended as a measurement (at equilibrium or at its end time), not diverged.
+fn settled(c: &Case) -> bool {
+    matches!(c.status.as_str(), "equilibrium" | "completed")
+}
+
+/// Mean |relative error| and the signed relative error of largest magnitude, per model, over
+/// the cases that settled (a diverged case has no equilibrium angle; it is counted apart).
 pub fn errors(cases: &[Case], model: &str) -> Option<(f64, f64)> {
     let e: Vec<f64> = cases
         .iter()
-        .filter(|c| c.model == model && c.half.is_finite())
+        .filter(|c| c.model == model && c.half.is_finite() && settled(c))
         .map(Case::rel_error_half)
         .collect();
     if e.is_empty() {
@@ -255,14 +263,28 @@ pub fn markdown(cases: &[Case]) -> String {
     models.dedup();
     s.push('\n');
     for m in models {
-        if let Some((mean, max)) = errors(cases, m) {
-            let _ = writeln!(
-                s,
-                "- {m}: mean |relative error| {:.1} %, largest {:+.1} %",
-                100.0 * mean,
-                100.0 * max
-            );
+        let of_model: Vec<&Case> = cases.iter().filter(|c| c.model == m).collect();
+        let failed: Vec<String> = of_model
+            .iter()
+            .filter(|c| !settled(c))
+            .map(|c| format!("{:.0}°", c.young))
+            .collect();
+        let stats = errors(cases, m).map_or_else(
+            || "no case settled".to_string(),
+            |(mean, max)| {
+                format!(
+                    "mean |relative error| {:.1} %, largest {:+.1} % over the {} settled cases",
+                    100.0 * mean,
+                    100.0 * max,
+                    of_model.len() - failed.len()
+                )
+            },
+        );
+        let _ = write!(s, "- {m}: {stats}");
+        if !failed.is_empty() {
+            let _ = write!(s, "; did not settle (diverged): {}", failed.join(", "));
         }
+        s.push('\n');
     }
     s
 }

@@ -263,7 +263,12 @@ fn details(v: &Value) -> String {
         );
     }
     if let Some(obj) = v.get("phase_ms_per_step").and_then(Value::as_object) {
-        let total: f64 = obj.values().filter_map(Value::as_f64).sum();
+        // `explicit_*` keys are parts of `explicit`, not phases of their own.
+        let total: f64 = obj
+            .iter()
+            .filter(|(k, _)| !k.starts_with("explicit_"))
+            .filter_map(|(_, x)| x.as_f64())
+            .sum();
         let rows: Vec<Vec<String>> = obj
             .iter()
             .filter_map(|(k, x)| {

@@ -174,7 +174,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
 
     let mut step_ms = Vec::with_capacity(total as usize);
     let mut iters = Vec::with_capacity(total as usize);
-    let mut phases = [0.0f64; 5];
+    let mut phases = [0.0f64; 6];
     let mut rows_sum = 0.0;
     let mut prog = progress::Progress::new(total, &sc.name, opts.quiet);
     let frame_dt = sc.output.frame_interval;
@@ -201,6 +201,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                     st.assembly_ms,
                     st.solve_ms,
                     st.correction_ms,
+                    st.surface_ms,
                 ]) {
                     *acc += v;
                 }
@@ -287,10 +288,16 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     summary.peak_memory_mb = io::memory::peak_memory_mb();
     summary.particles.fluid_final = sim.particles.n_fluid();
     summary.particles.removed = sim.removed;
-    for (name, v) in ["neighbours", "explicit", "assembly", "solve", "correction"]
-        .iter()
-        .zip(phases)
-    {
+    // `explicit_surface_model` is the part of `explicit` spent in the wetting model.
+    let names = [
+        "neighbours",
+        "explicit",
+        "assembly",
+        "solve",
+        "correction",
+        "explicit_surface_model",
+    ];
+    for (name, v) in names.iter().zip(phases) {
         summary.phase_ms_per_step.insert(name.to_string(), v / n);
     }
     let mut fin = BTreeMap::new();

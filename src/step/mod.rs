@@ -162,7 +162,9 @@ impl Simulation {
         // 2.–4. Explicit stage.
         let t = Instant::now();
         let n_k = self.number_density_now();
+        let ts = Instant::now();
         let acc = self.surface_accelerations();
+        st.surface_ms = ms(ts);
         self.predict(&acc, dt);
         let n_star = self.number_density_now();
         let dirichlet = self.dirichlet_flags(&n_star);

@@ -27,6 +27,8 @@ pub struct StepStats {
     pub neighbours_ms: f64,
     /// Explicit terms: number density, surface forces, viscosity, predictor, free surface.
     pub explicit_ms: f64,
+    /// The part of `explicit_ms` spent in the surface-tension / wetting model.
+    pub surface_ms: f64,
     /// PPE assembly (divergence, rows, matrix).
     pub assembly_ms: f64,
     /// PPE solve.
