@@ -171,3 +171,75 @@ fn a_far_splash_particle_gives_a_second_closed_blob() {
         "blob volume {blob} vs {ball}"
     );
 }
+
+/// `[output.mesh]` meshes every frame during the run: a free water ball without gravity or
+/// surface tension barely moves in 20 steps, so each of its meshes must be closed and hold
+/// N l0³ to 5 %, like the static sphere above. A bad table is refused naming its key.
+#[test]
+fn output_mesh_writes_a_closed_mesh_per_frame_during_the_run() {
+    let base = format!(
+        "name = \"ball\"\n[numerics]\nl0 = {L0:e}\ndt = 1.0e-5\nsteps = 20\ngravity = [0.0, 0.0, 0.0]\n\
+         [fluid]\nmaterial = \"water\"\n[[geometry]]\ntype = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\n\
+         radius = 6.0e-4\n[output]\nframe_interval = 1.0e-4\n"
+    );
+    let err = Scenario::from_toml(&format!("{base}[output.mesh]\ncube = -1.0\n"), "ball.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("output.mesh") && err.contains("ball.toml"),
+        "{err}"
+    );
+    let sc = Scenario::from_toml(&format!("{base}[output.mesh]\n"), "ball.toml").expect("valid");
+    let out = std::env::temp_dir().join(format!("nureru-mesh-run-{}", std::process::id()));
+    let opts = nureru::run::RunOptions {
+        out: Some(out.clone()),
+        runs_dir: std::env::temp_dir(),
+        force: true,
+        steps: None,
+        end_time: None,
+        allow_unstable_dt: false,
+        quiet: true,
+    };
+    let n = lattice_sphere(6.0).len();
+    let run = nureru::run::run(sc, &opts).expect("run");
+    assert!(run.ok(), "{:?}", run.summary.message);
+    let mut plys: Vec<_> = std::fs::read_dir(out.join("meshes"))
+        .expect("meshes/ written")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "ply"))
+        .collect();
+    plys.sort();
+    let frames = std::fs::read_dir(out.join("frames")).unwrap().count() - 1; // minus solid.vtu
+    assert_eq!(plys.len(), frames, "one mesh per fluid frame");
+    assert!(frames >= 3, "{frames} frames");
+    for f in 0..frames {
+        let stem = out.join("meshes").join(format!("fluid_{f:06}"));
+        assert!(stem.with_extension("obj").is_file(), "{}", stem.display());
+    }
+    // The last frame's mesh is the one `nureru mesh` makes from the frame file, and it is a
+    // closed surface holding the particle volume.
+    let last = format!("fluid_{:06}", frames - 1);
+    let pts = nureru::io::vtu::read_vtu(&out.join("frames").join(format!("{last}.vtu")))
+        .expect("last frame")
+        .points;
+    let mesh = reconstruct(&pts, L0, &MeshParams::default(), "last").expect("mesh");
+    // (The frame file rounds positions, so compare the face counts of the PLY headers.)
+    let faces = |ply: &[u8]| -> usize {
+        let head = String::from_utf8_lossy(&ply[..ply.len().min(400)]).to_string();
+        let line = head
+            .lines()
+            .find(|l| l.starts_with("element face"))
+            .expect("header");
+        line[13..].trim().parse().expect("face count")
+    };
+    let during = std::fs::read(out.join("meshes").join(format!("{last}.ply"))).unwrap();
+    let (a, b) = (faces(&during), faces(&nureru::mesh::mesh_to_ply(&mesh)));
+    assert!(
+        a.abs_diff(b) * 100 <= b,
+        "run mesh {a} faces, nureru mesh {b}"
+    );
+    let (v, want) = (mesh.signed_volume(), n as f64 * L0.powi(3));
+    assert!(mesh.edge_stats().is_closed());
+    assert!((v / want - 1.0).abs() < 0.05, "volume {v} vs {want}");
+    let _ = std::fs::remove_dir_all(&out);
+}

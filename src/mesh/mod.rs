@@ -31,7 +31,7 @@ pub use iso::boundary_iso;
 pub use run::{FrameSel, mesh_run};
 pub use write::{mesh_to_obj, mesh_to_ply, write_obj, write_ply};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use splashsurf_lib::nalgebra::Vector3;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -65,19 +65,24 @@ pub enum MeshError {
 
 /// Overridable reconstruction parameters; `None` takes the default from `l0` (module docs).
 /// Deserialises from a scenario `[output.mesh]` table.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MeshParams {
     /// Particle radius in metres (default `l0 / 2`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Kernel compact support radius in multiples of the particle radius (default 4).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub smoothing: Option<f64>,
     /// Iso value of splashsurf's fill field (default [`boundary_iso`], 0.586 for the default
     /// smoothing).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub iso: Option<f64>,
     /// Marching-cubes cell edge in multiples of the particle radius (default 0.5).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub cube: Option<f64>,
     /// Laplacian smoothing iterations applied to the mesh (default 0: none).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub smooth_iterations: Option<usize>,
 }
 

@@ -365,6 +365,8 @@ struct Frames {
     fields: Vec<String>,
     count: usize,
     last: Option<f64>,
+    /// `[output.mesh]` and l0, when frames are meshed during the run.
+    mesh: Option<(crate::mesh::MeshParams, f64)>,
 }
 
 impl Frames {
@@ -394,7 +396,36 @@ impl Frames {
             fields: sim.scenario.output.fields.clone(),
             count: 0,
             last: None,
+            mesh: (sim.scenario.output.mesh.clone()).map(|m| (m, sim.radii.l0)),
         })
+    }
+
+    /// `meshes/fluid_NNNNNN.{ply,obj}` of the frame just written. A surface that cannot be
+    /// reconstructed (e.g. no liquid left) is reported and skipped: the run goes on; a file
+    /// that cannot be written stops it like any output failure.
+    fn write_mesh(
+        &self,
+        pts: &[[f64; 3]],
+        params: &crate::mesh::MeshParams,
+        l0: f64,
+        frame: &str,
+    ) -> Result<(), RunError> {
+        use crate::mesh::{MeshError, reconstruct, write_obj, write_ply};
+        let dir = self.dir.join("meshes");
+        std::fs::create_dir_all(&dir).map_err(write_err(&dir))?;
+        let stem = dir.join(format!("fluid_{:06}", self.count));
+        let written = reconstruct(pts, l0, params, frame).and_then(|m| {
+            write_ply(&m, &stem.with_extension("ply"))?;
+            write_obj(&m, &stem.with_extension("obj"))
+        });
+        match written {
+            Ok(()) => Ok(()),
+            Err(MeshError::Io(e)) => Err(e.into()),
+            Err(e) => {
+                eprintln!("warning: no surface mesh for {frame}: {e}");
+                Ok(())
+            }
+        }
     }
 
     fn last_time(&self) -> Option<f64> {
@@ -440,6 +471,9 @@ impl Frames {
         }
         let name = format!("frames/fluid_{:06}.vtu", self.count);
         vtu::write_vtu(&self.dir.join(&name), &pts, &fields)?;
+        if let Some((params, l0)) = &self.mesh {
+            self.write_mesh(&pts, params, *l0, &name)?;
+        }
         self.pvd.push(sim.time, name, 0)?;
         self.pvd.push(sim.time, "frames/solid.vtu", 1)?;
         self.count += 1;

@@ -279,6 +279,10 @@ pub struct OutputSpec {
     pub series_every: u64,
     /// Per-particle fields in frames.
     pub fields: Vec<String>,
+    /// `[output.mesh]`: reconstruct the liquid surface of every frame during the run into
+    /// `meshes/fluid_NNNNNN.{ply,obj}` (an empty table takes every default from l0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mesh: Option<crate::mesh::MeshParams>,
 }
 
 /// `[measure]`.
@@ -392,6 +396,7 @@ impl Default for OutputSpec {
             frame_interval: 0.0,
             series_every: 10,
             fields: FIELD_NAMES.iter().map(|s| s.to_string()).collect(),
+            mesh: None,
         }
     }
 }

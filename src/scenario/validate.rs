@@ -255,6 +255,10 @@ pub fn validate(sc: &Scenario) -> Check {
     if sc.output.series_every == 0 {
         return Err(("output.series_every".into(), "must be ≥ 1".into()));
     }
+    if let Some(m) = &sc.output.mesh {
+        m.resolve(sc.numerics.l0)
+            .map_err(|e| ("output.mesh".to_string(), e.to_string()))?;
+    }
     for (i, f) in sc.output.fields.iter().enumerate() {
         if !FIELD_NAMES.contains(&f.as_str()) {
             return Err((
