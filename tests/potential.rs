@@ -108,7 +108,7 @@ fn wetting_scenarios_check_the_capillary_limit() {
     use nureru::scenario::Scenario;
     let text = |model: &str, dt: f64| {
         format!(
-            "name = \"w\"\n[numerics]\nl0 = 1.0e-4\ndt = {dt:e}\nsteps = 1\n[fluid]\nmaterial = \"water\"\n[wetting]\nmodel = \"{model}\"\n[[geometry]]\ntype = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n"
+            "name = \"w\"\n[numerics]\nl0 = 1.0e-4\ndt = {dt:e}\nsteps = 1\n[fluid]\nmaterial = \"water\"\n[wetting]\nmodel = \"{model}\"\ncontact_angle_deg = 90.0\n[[geometry]]\ntype = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n"
         )
     };
     let err = Scenario::from_toml(&text("potts", 1e-5), "w").expect_err("unknown model");
