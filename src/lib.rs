@@ -5,6 +5,7 @@
 //! Equation numbers refer to METHOD.md.
 #![warn(missing_docs)]
 
+pub mod calibrate;
 pub mod free_surface;
 pub mod geometry;
 pub mod io;

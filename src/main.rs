@@ -78,6 +78,23 @@ enum Command {
     Mesh(nureru::mesh::cli::MeshArgs),
     /// Render pictures (PNG, or an animated GIF) of a run's frames.
     Render(nureru::render::cli::RenderArgs),
+    /// Free water drop without gravity (METHOD §12.7 test 2): its core pressure against the
+    /// Laplace pressure 2γ/R, its roundness, and the `wetting.calibration_relaxed` that would
+    /// make the two pressures agree.
+    Calibrate {
+        /// Drop radius [l0].
+        #[arg(long, default_value_t = 10.0)]
+        radius: f64,
+        /// Steps of 0.01 ms.
+        #[arg(long, default_value_t = 2000)]
+        steps: u64,
+        /// Average the core pressure from this step on.
+        #[arg(long, default_value_t = 500)]
+        average_from: u64,
+        /// Override a scenario value, e.g. --set wetting.calibration_relaxed=1 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
     /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
     /// writes sweep.csv, sweep.md and sweep.png.
     Sweep(nureru::sweep::SweepArgs),
@@ -135,6 +152,37 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
         Command::Report { run_dir } => {
             nureru::plot::plot_run(&run_dir)?;
             println!("{}", nureru::report::write_report(&run_dir)?.display());
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Calibrate {
+            radius,
+            steps,
+            average_from,
+            set,
+        } => {
+            if !(2.0..=30.0).contains(&radius) || average_from >= steps {
+                anyhow::bail!(
+                    "--radius must be in [2, 30] l0 and --average-from below --steps (got {radius}, {average_from} >= {steps}?)"
+                );
+            }
+            let sc = nureru::calibrate::reference_scenario(radius, steps, &set)?;
+            let d = nureru::calibrate::free_drop(sc, average_from, true)?;
+            println!(
+                "free drop: {} particles, R = {radius} l0, {steps} steps
+  core pressure  {:.1} Pa (mean of steps {average_from}..{steps})
+  2 gamma / R    {:.1} Pa  (ratio {:.3})
+  surface radius {:.2}..{:.2} l0, spread {:.2} %
+  calibration_relaxed used {:.3}; to match 2 gamma / R: {:.3}",
+                d.particles,
+                d.core_pressure,
+                d.laplace,
+                d.core_pressure / d.laplace,
+                d.radius_range_l0.0,
+                d.radius_range_l0.1,
+                100.0 * d.radius_spread,
+                d.relaxed_factor,
+                d.suggested_factor()
+            );
             Ok(ExitCode::SUCCESS)
         }
         Command::Scenarios => {

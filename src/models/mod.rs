@@ -88,7 +88,7 @@ pub fn from_scenario(
             vec![Box::new(natsume2022::NatsumeForce::new(
                 classifier,
                 energies,
-                w.calibrate,
+                w.calibrate.then_some(w.calibration_relaxed),
                 w.heaviside_width,
                 w.smooth_curvature,
             ))]

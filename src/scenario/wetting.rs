@@ -46,6 +46,11 @@ pub struct WettingSpec {
     /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
     /// drop shows the physical Laplace pressure (false: the paper's literal scale).
     pub calibrate: bool,
+    /// With `calibrate`: the relaxed-drop factor of METHOD §12.4 on top of the lattice-sphere
+    /// k_cal (the part of the surface force the MPS projection does not turn into pressure;
+    /// measured by `nureru calibrate`, default [`crate::calibrate::RELAXED_FACTOR`]; 1 = the
+    /// static lattice-sphere calibration only).
+    pub calibration_relaxed: f64,
     /// Average the curvature factor of eq. (37) over each surface particle's free-surface
     /// neighbours (a deviation from the paper that removes the lattice noise of the
     /// per-particle `<sin φ>`; false = the literal eq. 37).
@@ -68,6 +73,7 @@ impl Default for WettingSpec {
             r_pin: 3.1,
             heaviside_width: 0.75,
             calibrate: true,
+            calibration_relaxed: crate::calibrate::RELAXED_FACTOR,
             smooth_curvature: true,
         }
     }
@@ -203,6 +209,13 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
         return Err((
             "wetting.contact_angle_deg".into(),
             format!("must be in (0, 180) degrees, got {t}"),
+        ));
+    }
+    let c = w.calibration_relaxed;
+    if !(c.is_finite() && (0.2..=5.0).contains(&c)) {
+        return Err((
+            "wetting.calibration_relaxed".into(),
+            format!("must be a factor in [0.2, 5] (1 = lattice-sphere calibration only), got {c}"),
         ));
     }
     for (key, v) in [("re_st", w.re_st), ("r_wn", w.r_wn)] {

@@ -8,7 +8,8 @@
 //! V-pred pinning with its own radius r_pin; A13/A14 x = α/α0 − Dx/2, H = 0 for α ≥ Dx α0;
 //! A15/A16 eq. (37) as in [`super::ishii_sugii2012`]; A17 C^k = γ_k/(l0 (T_n − T_e)) (I9).
 //! The optional calibration factor k_cal of METHOD §12.4 multiplies every C^k; it is measured
-//! once on the reference lattice sphere by [`calibration_factor`], never per scenario.
+//! once on the reference lattice sphere by [`calibration_factor`], never per scenario, and
+//! multiplied by the relaxed-drop factor of [`crate::calibrate`].
 
 use super::classify::{Classifier, Local, WetClass};
 use super::ishii_sugii2012::{Curvature, curvature};
@@ -66,18 +67,18 @@ impl NatsumeForce {
     pub fn new(
         mut classifier: Classifier,
         energies: Energies,
-        calibrate: bool,
+        calibrate: Option<f64>,
         dx: f64,
         smooth_curvature: bool,
     ) -> Self {
         let l0 = classifier.l0;
         let pc = PotentialConstants::compute(l0, classifier.re_st);
         classifier.alpha0 = pc.alpha0;
-        let k_cal = if calibrate {
-            calibration_factor(&classifier, smooth_curvature)
-        } else {
-            1.0
-        };
+        // METHOD §12.4: the lattice-sphere factor, times the relaxed-drop factor
+        // (`crate::calibrate`) when calibration is on.
+        let k_cal = calibrate.map_or(1.0, |relaxed| {
+            relaxed * calibration_factor(&classifier, smooth_curvature)
+        });
         Self {
             classifier,
             energies,

@@ -1,0 +1,142 @@
+//! The free-drop Laplace check of METHOD §12.4 / §12.7 test 2 and the relaxed-drop part of
+//! the surface-tension calibration (`nureru calibrate`).
+//!
+//! The lattice-sphere factor k_cal (`natsume2022::calibration_factor`) makes the *static*
+//! surface force of a sphere equal to 2γ_l/R. In a run, the MPS projection turns only part of
+//! that force into pressure: surface particles are Dirichlet (P = 0) particles, so the force
+//! they carry is partly taken up by the collision model instead of the PPE. METHOD §12.4
+//! allows the calibration to be measured on a relaxed droplet instead; `[wetting]
+//! calibration_relaxed` is that second factor, measured once with [`free_drop`] on the
+//! R = 10 l0 drop at the default numerics and stored as [`RELAXED_FACTOR`].
+
+use crate::particles::Vec3;
+use crate::scenario::{Scenario, ScenarioError};
+use crate::step::{SimError, Simulation};
+
+/// `calibration_relaxed` measured by `nureru calibrate` (2,000 steps, mean over steps
+/// 500–2,000) at l0 = 0.1 mm, dt = 0.01 ms and the default `[pressure]` and `[wetting]`
+/// keys. It multiplies the lattice-sphere k_cal.
+pub const RELAXED_FACTOR: f64 = 1.79;
+
+/// What a free drop shows: the mean pressure of the liquid within 5 l0 of its centre, the
+/// Laplace pressure 2γ_l/R of its volume-equivalent radius, and the shape of its surface.
+#[derive(Debug, Clone, Copy)]
+pub struct FreeDrop {
+    /// Liquid particles.
+    pub particles: usize,
+    /// Mean core pressure over the averaged steps [Pa].
+    pub core_pressure: f64,
+    /// 2γ_l/R with R = (3 N / 4π)^{1/3} l0 [Pa].
+    pub laplace: f64,
+    /// Standard deviation / mean of the surface particles' distances from the centre at the end.
+    pub radius_spread: f64,
+    /// Smallest and largest surface distance from the centre at the end [l0].
+    pub radius_range_l0: (f64, f64),
+    /// The calibration_relaxed the drop was run with.
+    pub relaxed_factor: f64,
+}
+
+impl FreeDrop {
+    /// The `calibration_relaxed` that would make this drop's core pressure 2γ_l/R (first
+    /// order: the core pressure is proportional to the force scale).
+    pub fn suggested_factor(&self) -> f64 {
+        self.relaxed_factor * self.laplace / self.core_pressure
+    }
+}
+
+/// The reference free drop: a lattice sphere of radius `radius_l0` l0 of water without gravity
+/// or walls under the `natsume` model, at l0 = 0.1 mm and dt = 0.01 ms, `overrides` in
+/// `--set` syntax applied on top (e.g. `wetting.calibration_relaxed=1`).
+pub fn reference_scenario(
+    radius_l0: f64,
+    steps: u64,
+    overrides: &[String],
+) -> Result<Scenario, ScenarioError> {
+    let text = format!(
+        "name = \"free-drop\"\n\
+         description = \"free water drop of radius {radius_l0} l0 without gravity (METHOD 12.7 test 2)\"\n\
+         [numerics]\nl0 = 1.0e-4\ndt = 1.0e-5\nsteps = {steps}\ngravity = [0.0, 0.0, 0.0]\n\
+         [fluid]\nmaterial = \"water\"\n[wetting]\nmodel = \"natsume\"\nyoung_angle_deg = 90.0\n\
+         [[geometry]]\ntype = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = {:e}\n\
+         [domain]\nmargin = 20.0\n",
+        radius_l0 * 1.0e-4
+    );
+    Scenario::from_toml_with_overrides(&text, "free-drop.toml", overrides)
+}
+
+/// Run a free drop for its scenario's steps and average the core pressure from step
+/// `average_from` on; `progress` shows a bar on stderr.
+pub fn free_drop(
+    sc: Scenario,
+    average_from: u64,
+    progress: bool,
+) -> Result<FreeDrop, FreeDropError> {
+    let gamma = sc
+        .resolve_wetting()
+        .map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?
+        .map_or(0.0, |w| w.gamma_l);
+    let relaxed_factor = sc.wetting.calibration_relaxed;
+    let steps = sc.numerics.steps.unwrap_or(0);
+    let mut sim =
+        Simulation::new(sc).map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?;
+    let (l0, n) = (sim.radii.l0, sim.particles.n_fluid());
+    let r_eq = (3.0 * n as f64 / (4.0 * std::f64::consts::PI)).cbrt() * l0;
+    let centre = |sim: &Simulation| -> Vec3 {
+        let n = sim.particles.n_fluid();
+        sim.particles.pos[..n].iter().sum::<Vec3>() / n as f64
+    };
+    let bar = if progress {
+        indicatif::ProgressBar::new(steps)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let (mut sum, mut count) = (0.0, 0usize);
+    for step in 0..steps {
+        sim.step().map_err(FreeDropError::Sim)?;
+        bar.inc(1);
+        if step >= average_from {
+            let c = centre(&sim);
+            for i in 0..sim.particles.n_fluid() {
+                if (sim.particles.pos[i] - c).norm() < 5.0 * l0 {
+                    sum += sim.particles.press[i];
+                    count += 1;
+                }
+            }
+        }
+    }
+    bar.finish_and_clear();
+    let c = centre(&sim);
+    let nf = sim.particles.n_fluid();
+    // The drop's own surface: satellites that left the main body are not its shape.
+    let body = crate::measure::main_body(&sim.particles.pos[..nf], 1.5 * l0);
+    let radii: Vec<f64> = body
+        .iter()
+        .filter(|&&i| sim.surface.class.get(i).is_some_and(|k| k.is_surface()))
+        .map(|&i| (sim.particles.pos[i] - c).norm())
+        .collect();
+    let m = radii.len().max(1) as f64;
+    let mean = radii.iter().sum::<f64>() / m;
+    let sd = (radii.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / m).sqrt();
+    let (lo, hi) = radii
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
+    Ok(FreeDrop {
+        particles: n,
+        core_pressure: sum / count.max(1) as f64,
+        laplace: 2.0 * gamma / r_eq,
+        radius_spread: sd / mean,
+        radius_range_l0: (lo / l0, hi / l0),
+        relaxed_factor,
+    })
+}
+
+/// Why a free drop could not be measured.
+#[derive(Debug, thiserror::Error)]
+pub enum FreeDropError {
+    /// The scenario's wetting or particles could not be resolved.
+    #[error("the free drop could not be built: {0}")]
+    Build(String),
+    /// The drop diverged.
+    #[error("the free drop diverged: {0}")]
+    Sim(SimError),
+}
