@@ -382,3 +382,35 @@ count = [60, 60]
         );
     }
 }
+
+/// A drop that has left the plate has no contact angle: the 90° lattice cap on its plate is
+/// measured by all three methods (θ/2 within 2° of its geometric angle 92.7°, see above:
+/// cos θ_eff = (R cos 90° − l0/2) / (R + l0/2) with R = 1 mm), the same cap lifted
+/// by three spacings by none.
+#[test]
+fn a_drop_off_the_plate_has_no_contact_angle() {
+    use nureru::measure::contact_angles;
+    let text = "name = \"cap\"\n[numerics]\nl0 = 1.0e-4\ndt = 1.0e-5\nsteps = 1\n[fluid]\nmaterial = \"water\"\n\
+        [[geometry]]\ntype = \"cap\"\nbase_center = [0.0, 0.0, 0.0]\ncontact_angle_deg = 90.0\nvolume = 2.0944e-9\n";
+    let sc = nureru::scenario::Scenario::from_toml(text, "cap").expect("valid");
+    let sim = nureru::step::Simulation::new(sc).expect("geometry");
+    let nf = sim.particles.n_fluid();
+    let pos = &sim.particles.pos[..nf];
+    let top = pos.iter().map(|p| p.z).fold(f64::MIN, f64::max);
+    let surface: Vec<bool> = pos
+        .iter()
+        .map(|p| p.z == 0.0 || (p.norm() > top - 1.5e-4))
+        .collect();
+    let (wall_top, l0) = (-1.0e-4, 1.0e-4);
+    let on = contact_angles(pos, &surface, wall_top, l0);
+    let half = on.half.expect("on the plate: θ/2");
+    let eff = (-0.5 * l0 / (1.0e-3 + 0.5 * l0)).acos().to_degrees();
+    assert!((half - eff).abs() < 2.0, "θ/2 {half} vs {eff}");
+    assert!(on.fit.is_some() && on.volume.is_some(), "{on:?}");
+    let lifted: Vec<_> = pos
+        .iter()
+        .map(|p| p + nureru::particles::Vec3::new(0.0, 0.0, 3.0 * l0))
+        .collect();
+    let off = contact_angles(&lifted, &surface, wall_top, l0);
+    assert_eq!(off, Default::default(), "lifted drop measured: {off:?}");
+}

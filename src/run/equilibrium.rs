@@ -44,8 +44,12 @@ impl Monitor {
             .filter(move |s| s.time > from && s.time <= to)
     }
 
-    /// Window means (energy, θ/2) over (from, to].
+    /// Window means (energy, θ/2) over (from, to]; `None` unless the drop had a θ/2 angle
+    /// (was on the plate) at every sample of the window.
     fn means(&self, from: f64, to: f64) -> Option<(f64, f64)> {
+        if self.window(from, to).any(|s| s.angles.half.is_none()) {
+            return None;
+        }
         let e = mean(self.window(from, to).map(|s| s.energy))?;
         let a = mean(self.window(from, to).filter_map(|s| s.angles.half))?;
         Some((e, a))
@@ -64,6 +68,12 @@ impl Monitor {
         };
         (a2 - a1).abs() <= spec.equilibrium_angle_tol
             && (e2 - e1).abs() <= spec.equilibrium_energy_tol * e1.max(e2)
+    }
+
+    /// Whether the last sample had a θ/2 angle (the drop touched the plate); `None` before
+    /// any sample.
+    pub fn last_on_plate(&self) -> Option<bool> {
+        self.samples.last().map(|s| s.angles.half.is_some())
     }
 
     /// Mean of each angle over the last `window` seconds (the reported final angles).

@@ -310,6 +310,11 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             .insert("surge_front_m".into(), measure::surge_front(&sim));
     }
     if sc.measure.contact_angle {
+        if monitor.last_on_plate() == Some(false) && summary.message.is_none() {
+            summary.message = Some(
+                "no contact angle at the end: the drop was not on the plate (it jumped off)".into(),
+            );
+        }
         let a = monitor.final_angles(sc.measure.equilibrium_window);
         for (k, v) in ANGLE_KEYS.iter().zip([a.half, a.fit, a.volume]) {
             if let Some(v) = v {
