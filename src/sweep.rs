@@ -160,15 +160,7 @@ fn run_case(dir: &Path, model: &str, theta: f64, l0: f64, end: f64) -> Result<Ca
     let text = scenario_text(model, theta, l0, end);
     let name = format!("{model}-{theta:03.0}");
     let sc = Scenario::from_toml(&text, &format!("{name}.toml"))?;
-    let opts = RunOptions {
-        out: Some(dir.join(&name)),
-        runs_dir: dir.to_path_buf(),
-        force: true,
-        steps: None,
-        end_time: None,
-        allow_unstable_dt: false,
-        quiet: true,
-    };
+    let opts = RunOptions::quiet_into(dir.join(&name));
     let out = run::run(sc, &opts).with_context(|| format!("sweep case {name}"))?;
     let m = &out.summary.measurements;
     let get = |k: &str| m.get(k).copied().unwrap_or(f64::NAN);

@@ -191,15 +191,7 @@ fn output_mesh_writes_a_closed_mesh_per_frame_during_the_run() {
     );
     let sc = Scenario::from_toml(&format!("{base}[output.mesh]\n"), "ball.toml").expect("valid");
     let out = std::env::temp_dir().join(format!("nureru-mesh-run-{}", std::process::id()));
-    let opts = nureru::run::RunOptions {
-        out: Some(out.clone()),
-        runs_dir: std::env::temp_dir(),
-        force: true,
-        steps: None,
-        end_time: None,
-        allow_unstable_dt: false,
-        quiet: true,
-    };
+    let opts = nureru::run::RunOptions::quiet_into(out.clone());
     let n = lattice_sphere(6.0).len();
     let run = nureru::run::run(sc, &opts).expect("run");
     assert!(run.ok(), "{:?}", run.summary.message);

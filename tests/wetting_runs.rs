@@ -19,53 +19,39 @@ fn equilibrium_angle(sc: Scenario, tag: &str) -> (f64, f64) {
         .unwrap()
         .young_angle_deg
         .unwrap();
-    let opts = RunOptions {
-        out: Some(temp_dir(tag)),
-        runs_dir: std::env::temp_dir(),
-        force: true,
-        steps: None,
-        end_time: None,
-        allow_unstable_dt: false,
-        quiet: true,
-    };
+    let opts = RunOptions::quiet_into(temp_dir(tag));
     let out = run::run(sc, &opts).expect("run starts");
     assert!(out.ok(), "{tag}: {:?}", out.summary.message);
     let _ = std::fs::remove_dir_all(&out.dir);
     (out.summary.measurements["contact_angle_half_deg"], young)
 }
 
-fn coarse(name: &str) -> Scenario {
-    builtin::load(name, &[]).expect("built-in scenario")
-}
-
-#[test]
-fn glass_coarse_reaches_its_young_angle() {
-    let (theta, young) = equilibrium_angle(coarse("glass-coarse"), "glass");
-    println!("glass-coarse: θ/2 = {theta:.1}°, Young {young:.1}°");
+/// The built-in coarse scenario `name` settles within ±8° of its Young angle.
+fn settles_near_young(name: &str) {
+    let sc = builtin::load(name, &[]).expect("built-in scenario");
+    let (theta, young) = equilibrium_angle(sc, name);
+    println!("{name}: θ/2 = {theta:.1}°, Young {young:.1}°");
     assert!(
         (theta - young).abs() <= 8.0,
         "θ = {theta:.1}°, Young {young:.1}°"
     );
+}
+
+#[test]
+fn glass_coarse_reaches_its_young_angle() {
+    settles_near_young("glass-coarse");
 }
 
 #[test]
 #[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.3° against the Young 71.8°"]
 fn nylon_coarse_reaches_its_young_angle() {
-    let (theta, young) = equilibrium_angle(coarse("nylon-coarse"), "nylon");
-    assert!(
-        (theta - young).abs() <= 8.0,
-        "θ = {theta:.1}°, Young {young:.1}°"
-    );
+    settles_near_young("nylon-coarse");
 }
 
 #[test]
 #[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° within 5 ms and jumps off the plate (run stops: drop lost >50 % of its particles)"]
 fn paraffin_coarse_reaches_its_young_angle() {
-    let (theta, young) = equilibrium_angle(coarse("paraffin-coarse"), "paraffin");
-    assert!(
-        (theta - young).abs() <= 8.0,
-        "θ = {theta:.1}°, Young {young:.1}°"
-    );
+    settles_near_young("paraffin-coarse");
 }
 
 #[test]

@@ -39,6 +39,25 @@ pub struct RunOptions {
     pub quiet: bool,
 }
 
+impl RunOptions {
+    /// A quiet run of the scenario as written into `out`, replacing nureru's files there
+    /// (sweep cases, tests).
+    pub fn quiet_into(out: PathBuf) -> Self {
+        let runs_dir = out
+            .parent()
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        Self {
+            out: Some(out),
+            runs_dir,
+            force: true,
+            steps: None,
+            end_time: None,
+            allow_unstable_dt: false,
+            quiet: true,
+        }
+    }
+}
+
 /// Anything that stops a run before it starts, or an output failure.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
