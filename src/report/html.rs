@@ -76,7 +76,7 @@ pub fn section(id: &str, heading: &str, body: &str) -> String {
 /// `body` is HTML.
 pub fn page(title: &str, subtitle: &str, status: &str, body: &str, footer: &str) -> String {
     let badge = match status {
-        "completed" => "ok",
+        "completed" | "equilibrium" => "ok",
         "interrupted" | "running" => "warn",
         _ => "bad",
     };
@@ -138,5 +138,14 @@ mod tests {
         assert!(t.contains("<th>&lt;k&gt;</th><td>a &amp; b</td>"));
         let g = grid_table("g", &["x"], &[vec!["1.5".into()], vec!["n/a".into()]]);
         assert!(g.contains("<td class=\"n\">1.5</td>") && g.contains("<td>n/a</td>"));
+    }
+
+    #[test]
+    fn a_run_at_equilibrium_is_a_success_badge() {
+        let badge = |status| page("t", "s", status, "", "");
+        assert!(badge("equilibrium").contains("class=\"badge ok\""));
+        assert!(badge("completed").contains("class=\"badge ok\""));
+        assert!(badge("interrupted").contains("class=\"badge warn\""));
+        assert!(badge("diverged").contains("class=\"badge bad\""));
     }
 }
