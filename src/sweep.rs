@@ -223,7 +223,12 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
     let pts: Vec<SweepPoint> = cases
         .iter()
         .map(|c| SweepPoint {
-            model: c.model.clone(),
+            // Diverged cases are their own series: their angle is the last one measured.
+            model: if settled(c) {
+                c.model.clone()
+            } else {
+                format!("{} (diverged, last angle)", c.model)
+            },
             young_deg: c.young,
             measured_deg: c.half,
         })
