@@ -160,10 +160,11 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             average_from,
             set,
         } => {
-            if !(2.0..=30.0).contains(&radius) || average_from >= steps {
-                anyhow::bail!(
-                    "--radius must be in [2, 30] l0 and --average-from below --steps (got {radius}, {average_from} >= {steps}?)"
-                );
+            if !(2.0..=30.0).contains(&radius) {
+                anyhow::bail!("--radius must be in [2, 30] l0, got {radius}");
+            }
+            if average_from >= steps {
+                anyhow::bail!("--average-from ({average_from}) must be below --steps ({steps})");
             }
             let sc = nureru::calibrate::reference_scenario(radius, steps, &set)?;
             let d = nureru::calibrate::free_drop(sc, average_from, true)?;
