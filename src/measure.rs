@@ -209,17 +209,17 @@ pub fn contact_angles(
 ) -> ContactAngles {
     let body = main_body(liquid, 1.5 * l0);
     let pos: Vec<Vec3> = body.iter().map(|&i| liquid[i]).collect();
-    let surf: Vec<Vec3> = body
-        .iter()
-        .filter(|&&i| surface.get(i).copied().unwrap_or(false))
-        .map(|&i| liquid[i])
-        .collect();
     // A drop whose lowest particle is more than one spacing above the first liquid layer
     // (which sits l0 above the wall's centres) has left the plate: it has no contact angle.
     let z_min = pos.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
     if pos.is_empty() || z_min > wall_top_z + 2.0 * l0 {
         return ContactAngles::default();
     }
+    let surf: Vec<Vec3> = body
+        .iter()
+        .filter(|&&i| surface.get(i).copied().unwrap_or(false))
+        .map(|&i| liquid[i])
+        .collect();
     let a = contact_radius(&pos, l0);
     ContactAngles {
         half: contact_angle_half_deg(&pos, wall_top_z, l0),

@@ -117,8 +117,6 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
         "sweep",
         args.force,
     )?;
-    // The directory holds one run directory per case, not frames of its own.
-    let _ = std::fs::remove_dir(dir.join(crate::io::outdir::FRAMES_DIR));
     let todo: Vec<(String, f64)> = args
         .models
         .iter()

@@ -155,6 +155,26 @@ pub(crate) fn progress(n: usize, what: &str) -> ProgressBar {
     bar
 }
 
+/// Reconstruct the surface of `positions` (frame `number`, named `what` in errors) and write
+/// `out_dir/fluid_NNNNNN.ply` and `.obj`; returns the two paths. Shared by `nureru mesh` and
+/// the run's `[output.mesh]`.
+pub fn write_frame_mesh(
+    positions: &[[f64; 3]],
+    l0: f64,
+    params: &MeshParams,
+    out_dir: &Path,
+    number: u64,
+    what: &str,
+) -> Result<[PathBuf; 2], MeshError> {
+    let mesh = reconstruct(positions, l0, params, what)?;
+    let stem = format!("fluid_{number:06}");
+    let ply = out_dir.join(format!("{stem}.ply"));
+    let obj = out_dir.join(format!("{stem}.obj"));
+    write_ply(&mesh, &ply)?;
+    write_obj(&mesh, &obj)?;
+    Ok([ply, obj])
+}
+
 /// Reconstruct the liquid surface of the selected frames and write
 /// `RUN_DIR/meshes/fluid_NNNNNN.ply` and `.obj`. Returns the written paths.
 pub fn mesh_run(
@@ -172,14 +192,10 @@ pub fn mesh_run(
     let mut written = Vec::new();
     for f in frames {
         let pos = run.fluid_positions(f)?;
-        let mesh = reconstruct(&pos, run.l0, params, &f.path.display().to_string())?;
-        let stem = format!("fluid_{:06}", f.number);
-        let ply = out_dir.join(format!("{stem}.ply"));
-        let obj = out_dir.join(format!("{stem}.obj"));
-        write_ply(&mesh, &ply)?;
-        write_obj(&mesh, &obj)?;
-        written.push(ply);
-        written.push(obj);
+        let what = f.path.display().to_string();
+        written.extend(write_frame_mesh(
+            &pos, run.l0, params, &out_dir, f.number, &what,
+        )?);
         bar.inc(1);
     }
     bar.finish_and_clear();

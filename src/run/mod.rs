@@ -434,16 +434,11 @@ impl Frames {
         l0: f64,
         frame: &str,
     ) -> Result<(), RunError> {
-        use crate::mesh::{MeshError, reconstruct, write_obj, write_ply};
+        use crate::mesh::{MeshError, run::write_frame_mesh};
         let dir = self.dir.join("meshes");
         std::fs::create_dir_all(&dir).map_err(write_err(&dir))?;
-        let stem = dir.join(format!("fluid_{:06}", self.count));
-        let written = reconstruct(pts, l0, params, frame).and_then(|m| {
-            write_ply(&m, &stem.with_extension("ply"))?;
-            write_obj(&m, &stem.with_extension("obj"))
-        });
-        match written {
-            Ok(()) => Ok(()),
+        match write_frame_mesh(pts, l0, params, &dir, self.count as u64, frame) {
+            Ok(_) => Ok(()),
             Err(MeshError::Io(e)) => Err(e.into()),
             Err(e) => {
                 eprintln!("warning: no surface mesh for {frame}: {e}");
