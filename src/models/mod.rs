@@ -48,6 +48,9 @@ pub struct SurfaceReport {
     pub pinned: Vec<bool>,
     /// Particles whose `<sin φ>` of eq. (37) was clamped.
     pub clamped: usize,
+    /// F^surf_i/ρ of every fluid particle, summed over the models [m/s²] (filled by the
+    /// time step, for the frames).
+    pub accel: Vec<Vec3>,
 }
 
 /// The surface-force models a scenario's `[wetting]` selects (none, `kondo` or `natsume`).

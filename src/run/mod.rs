@@ -470,6 +470,14 @@ impl Frames {
         let alpha: Vec<f64> = (0..nf)
             .map(|i| sim.surface.alpha_ratio.get(i).copied().unwrap_or(f64::NAN))
             .collect();
+        let accel: Vec<[f64; 3]> = (0..nf)
+            .map(|i| {
+                sim.surface
+                    .accel
+                    .get(i)
+                    .map_or([0.0; 3], |a| [a.x, a.y, a.z])
+            })
+            .collect();
         let mut fields = Vec::new();
         for f in &self.fields {
             let data = match f.as_str() {
@@ -481,6 +489,9 @@ impl Frames {
                 "id" => vtu::FieldData::Int(&id),
                 "wetting_class" if !sim.surface.class.is_empty() => vtu::FieldData::Int(&class),
                 "alpha_ratio" if !sim.surface.class.is_empty() => vtu::FieldData::Scalar(&alpha),
+                "surface_acceleration" if !sim.surface.accel.is_empty() => {
+                    vtu::FieldData::Vector(&accel)
+                }
                 _ => continue,
             };
             fields.push(vtu::Field {

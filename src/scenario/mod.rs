@@ -330,6 +330,7 @@ pub const FIELD_NAMES: &[&str] = &[
     "id",
     "wetting_class",
     "alpha_ratio",
+    "surface_acceleration",
 ];
 
 fn d_re_grad() -> f64 {

@@ -291,8 +291,11 @@ impl Simulation {
                     clamped: report.clamped + r.clamped,
                     ..r
                 };
+            } else {
+                report.clamped += r.clamped;
             }
         }
+        report.accel = acc.clone();
         self.surface = report;
         acc
     }

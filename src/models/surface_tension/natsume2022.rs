@@ -192,6 +192,7 @@ impl SurfaceForce for NatsumeForce {
                 .collect(),
             pinned: locals.iter().map(|l| l.pinned).collect(),
             clamped,
+            accel: Vec::new(),
         }
     }
 }
