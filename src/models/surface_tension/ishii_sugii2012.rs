@@ -5,7 +5,11 @@
 //! within r_e^st, `S_i = sign(Σ_j (r_j − r_i)·n_i^in)` (+1 convex, +1 when the sum is 0),
 //! V0 = l0³ and `<sin φ>` is clamped at 0.5 (bracket ≤ 1), the clamped particles counted.
 
+use super::classify::Local;
+use crate::kernel::weight;
+use crate::operators::Cloud;
 use crate::particles::Vec3;
+use rayon::prelude::*;
 
 /// Lower clamp of `<sin φ>` (METHOD §7.6: pinching necks, touching drops).
 pub const MIN_MEAN_SIN: f64 = 0.5;
@@ -60,4 +64,60 @@ pub fn curvature(
         mean_sin,
         clamped,
     }
+}
+
+/// Eq. (37) on every liquid particle: `F^surf_i = factor_i F_i` [N/m³] for the particles
+/// where `potential(i)` gives F_i [N], with the curvature factor computed from the normal
+/// `normal(i)` (n^in of eq. 23 for the paper's models) and the free-surface neighbours
+/// (`locals[j].class.is_surface()`) within `re` in `all(i)`. With `smooth` the factor is
+/// averaged over i and those neighbours with the kernel weight of eq. (4) (a deviation that
+/// removes the lattice noise of the per-particle `<sin φ>`). Returns the forces and the
+/// number of clamped particles.
+pub fn forces<'a>(
+    locals: &[Local],
+    normal: impl Fn(usize) -> Vec3 + Sync,
+    potential: impl Fn(usize) -> Option<Vec3> + Sync,
+    all: impl Fn(usize) -> &'a [u32] + Sync,
+    c: &Cloud,
+    (l0, re): (f64, f64),
+    smooth: bool,
+) -> (Vec<Vec3>, usize) {
+    let surface_nbrs = |i: usize| {
+        let p = c.pos[i];
+        all(i).iter().map(|&j| j as usize).filter(move |&j| {
+            j < locals.len()
+                && j != i
+                && locals[j].class.is_surface()
+                && (c.pos[j] - p).norm() <= re
+        })
+    };
+    let k: Vec<Curvature> = (0..locals.len())
+        .into_par_iter()
+        .map(|i| {
+            if !locals[i].class.is_surface() {
+                return Curvature::NONE;
+            }
+            let nbrs = surface_nbrs(i).map(|j| c.pos[j]);
+            curvature(&c.pos[i], &normal(i), nbrs, l0)
+        })
+        .collect();
+    let f = (0..locals.len())
+        .into_par_iter()
+        .map(|i| {
+            let Some(f) = potential(i) else {
+                return Vec3::zeros();
+            };
+            if !smooth {
+                return f * k[i].factor;
+            }
+            let (mut sum, mut wsum) = (k[i].factor, 1.0);
+            for j in surface_nbrs(i) {
+                let w = weight((c.pos[j] - c.pos[i]).norm(), re);
+                sum += w * k[j].factor;
+                wsum += w;
+            }
+            f * (sum / wsum)
+        })
+        .collect();
+    (f, k.iter().filter(|k| k.clamped).count())
 }

@@ -12,9 +12,9 @@
 //! multiplied by the relaxed-drop factor of [`crate::calibrate`].
 
 use super::classify::{Classifier, Local, WetClass};
-use super::ishii_sugii2012::{Curvature, curvature};
+use super::ishii_sugii2012;
 use super::kondo2007::PotentialConstants;
-use crate::kernel::{LatticeConstants, weight};
+use crate::kernel::LatticeConstants;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
@@ -122,47 +122,15 @@ impl NatsumeForce {
         all: impl Fn(usize) -> &'a [u32] + Sync,
         c: &Cloud,
     ) -> (Vec<Vec3>, usize) {
-        let (l0, re) = (self.classifier.l0, self.classifier.re_st);
-        let surface_nbrs = |i: usize| {
-            let p = c.pos[i];
-            all(i).iter().map(|&j| j as usize).filter(move |&j| {
-                j < locals.len()
-                    && j != i
-                    && locals[j].class.is_surface()
-                    && (c.pos[j] - p).norm() <= re
-            })
-        };
-        let k: Vec<Curvature> = (0..locals.len())
-            .into_par_iter()
-            .map(|i| {
-                if !locals[i].class.is_surface() {
-                    return Curvature::NONE;
-                }
-                let nbrs = surface_nbrs(i).map(|j| c.pos[j]);
-                curvature(&c.pos[i], &locals[i].n_in(), nbrs, l0)
-            })
-            .collect();
-        let forces = (0..locals.len())
-            .into_par_iter()
-            .map(|i| {
-                let Some(f) = self.potential_force(&locals[i]) else {
-                    return Vec3::zeros();
-                };
-                if !self.smooth_curvature {
-                    return f * k[i].factor;
-                }
-                // Deviation (see the module doc): the factor of eq. (37) averaged over i and
-                // its free-surface neighbours with the kernel weight of eq. (4).
-                let (mut sum, mut wsum) = (k[i].factor, 1.0);
-                for j in surface_nbrs(i) {
-                    let w = weight((c.pos[j] - c.pos[i]).norm(), re);
-                    sum += w * k[j].factor;
-                    wsum += w;
-                }
-                f * (sum / wsum)
-            })
-            .collect();
-        (forces, k.iter().filter(|k| k.clamped).count())
+        ishii_sugii2012::forces(
+            locals,
+            |i| locals[i].n_in(),
+            |i| self.potential_force(&locals[i]),
+            all,
+            c,
+            (self.classifier.l0, self.classifier.re_st),
+            self.smooth_curvature,
+        )
     }
 }
 
