@@ -91,6 +91,8 @@ fn bench_wetting(c: &mut Criterion) {
 
 fn benches(c: &mut Criterion) {
     bench_wetting(c);
+    // The same glass drop split into phases (natsume, from its initial hemisphere).
+    bench_case(c, "glass-phases", "glass", &[]);
     bench_case(c, "droplet-paper", "droplet-paper", &[]);
     bench_case(
         c,

@@ -34,6 +34,9 @@ pub struct FreeDrop {
     pub radius_range_l0: (f64, f64),
     /// The calibration_relaxed the drop was run with.
     pub relaxed_factor: f64,
+    /// Spurious currents at the end: root-mean-square and largest liquid speed [m/s]
+    /// (a drop at rest has none; METHOD §12.7 test 2 expects the drop to stay still).
+    pub speed_rms_max: (f64, f64),
 }
 
 impl FreeDrop {
@@ -120,7 +123,10 @@ pub fn free_drop(
     let (lo, hi) = radii
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
+    let speeds: Vec<f64> = sim.particles.vel[..nf].iter().map(|v| v.norm()).collect();
+    let rms = (speeds.iter().map(|s| s * s).sum::<f64>() / nf.max(1) as f64).sqrt();
     Ok(FreeDrop {
+        speed_rms_max: (rms, speeds.iter().fold(0.0, |a: f64, &s| a.max(s))),
         particles: n,
         core_pressure: sum / count.max(1) as f64,
         laplace: 2.0 * gamma / r_eq,

@@ -173,6 +173,7 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
   core pressure  {:.1} Pa (mean of steps {average_from}..{steps})
   2 gamma / R    {:.1} Pa  (ratio {:.3})
   surface radius {:.2}..{:.2} l0, spread {:.2} %
+  speed          {:.3} m/s rms, {:.3} m/s max (spurious currents: the drop should be at rest)
   calibration_relaxed used {:.3}; to match 2 gamma / R: {:.3}",
                 d.particles,
                 d.core_pressure,
@@ -181,6 +182,8 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 d.radius_range_l0.0,
                 d.radius_range_l0.1,
                 100.0 * d.radius_spread,
+                d.speed_rms_max.0,
+                d.speed_rms_max.1,
                 d.relaxed_factor,
                 d.suggested_factor()
             );

@@ -74,12 +74,15 @@ fn free_drop_shows_the_laplace_pressure() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
     let d = free_drop(sc, 500, false).expect("stable");
     println!(
-        "core pressure {:.1} Pa vs 2γ/R = {:.1} Pa; surface radius {:.2}..{:.2} l0 (spread {:.2} %)",
+        "core pressure {:.1} Pa vs 2γ/R = {:.1} Pa; surface radius {:.2}..{:.2} l0 (spread {:.2} %); \
+         speed {:.3} m/s rms, {:.3} m/s max",
         d.core_pressure,
         d.laplace,
         d.radius_range_l0.0,
         d.radius_range_l0.1,
-        100.0 * d.radius_spread
+        100.0 * d.radius_spread,
+        d.speed_rms_max.0,
+        d.speed_rms_max.1
     );
     assert!(
         (d.core_pressure / d.laplace - 1.0).abs() <= 0.10,
@@ -91,7 +94,7 @@ fn free_drop_shows_the_laplace_pressure() {
 
 /// METHOD §12.7 test 2, second half: the free drop stays round (surface radius spread ≤ 5 %).
 #[test]
-#[ignore = "known gap (issue 3 note): spurious currents of 0.1-0.3 m/s deform the free drop: surface radius 7.7..11.2 l0, spread 6.8 %"]
+#[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 4.7 % at 500, 6.8 % at 2000 (surface radius 7.7..11.2 l0), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
 fn free_drop_stays_round() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
     let d = free_drop(sc, 500, false).expect("stable");
