@@ -199,3 +199,42 @@ fn contact_line_alpha_of_the_paper_hemisphere() {
         assert!((0.74..=0.93).contains(r), "α/α0 {r}");
     }
 }
+
+/// The surface acceleration the time step records (VTU field `surface_acceleration`) is the
+/// one it applied: on a free lattice drop it is zero off the free surface, and on the
+/// surface it points into the drop (surface tension pulls a convex surface inward).
+#[test]
+fn recorded_surface_acceleration_pulls_a_free_drop_inward() {
+    use nureru::step::Simulation;
+    let sc = nureru::calibrate::reference_scenario(6.0, 1, &[]).unwrap();
+    let mut sim = Simulation::new(sc).unwrap();
+    sim.step().expect("stable");
+    let nf = sim.particles.n_fluid();
+    let (acc, class) = (&sim.surface.accel, &sim.surface.class);
+    assert_eq!(acc.len(), nf);
+    let centre = sim.particles.pos[..nf].iter().sum::<Vec3>() / nf as f64;
+    let (mut inward, mut total, mut surface) = (0.0, 0.0, 0);
+    for i in 0..nf {
+        if !class[i].is_surface() {
+            assert_eq!(
+                acc[i],
+                Vec3::zeros(),
+                "particle {i} of class {:?}",
+                class[i]
+            );
+            continue;
+        }
+        let e = (centre - sim.particles.pos[i]).normalize();
+        inward += acc[i].dot(&e);
+        total += acc[i].norm();
+        surface += 1;
+    }
+    println!(
+        "{surface} surface particles, radial share {:.3}",
+        inward / total
+    );
+    assert!(surface > 100, "{surface} surface particles");
+    // Radial part at least 95 % of the magnitude summed over the surface: the force is
+    // radial up to the lattice steps (measured 0.997 on this R = 6 l0 drop).
+    assert!(inward > 0.95 * total, "inward {inward:.3e} of {total:.3e}");
+}

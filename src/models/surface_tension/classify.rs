@@ -75,8 +75,6 @@ pub struct Local {
     pub class: WetClass,
     /// Inner particle within r_pin of a solid: velocity set to the wall's (V-pred).
     pub pinned: bool,
-    /// Distance to the nearest solid particle within r_e^st (infinite without one) [m].
-    pub d_wall: f64,
 }
 
 impl Local {
@@ -106,7 +104,6 @@ impl Classifier {
         let p = c.pos[i];
         let (mut s_l, mut s_w, mut v_w) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         let (mut wall_nbr, mut pin) = (false, false);
-        let mut d_wall = f64::INFINITY;
         for &j in all {
             let j = j as usize;
             let r = c.pos[j] - p;
@@ -121,7 +118,6 @@ impl Classifier {
                 s_w += e * g(d, self.l0, self.re_st);
                 v_w -= e * weight(d, self.re_st);
                 wall_nbr |= d <= self.r_wn;
-                d_wall = d_wall.min(d);
                 pin |= d <= self.r_pin;
             }
         }
@@ -139,7 +135,6 @@ impl Classifier {
             n_wall: if vn > 0.0 { v_w / vn } else { Vec3::zeros() },
             class,
             pinned: class == WetClass::Inner && pin,
-            d_wall,
         }
     }
 
