@@ -55,7 +55,7 @@ fn paraffin_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): at coarse resolution every natsume drop at 110° and above jumps off the plate"]
+#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles); at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up"]
 fn a_150_degree_solid_gives_a_high_angle() {
     // The paraffin-coarse drop on the synthetic dispersive 150° solid of METHOD §12.6.
     let text = builtin::text("paraffin-coarse")
