@@ -49,7 +49,7 @@ pub struct SurfaceReport {
     /// Particles whose `<sin φ>` of eq. (37) was clamped.
     pub clamped: usize,
     /// F^surf_i/ρ of every fluid particle, summed over the models [m/s²] (filled by the
-    /// time step, for the frames).
+    /// time step; the predictor adds it and the frames write it).
     pub accel: Vec<Vec3>,
 }
 

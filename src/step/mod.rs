@@ -121,8 +121,8 @@ impl Simulation {
         let dt = self.scenario.numerics.dt;
         self.search_neighbours();
         let n_k = self.number_density_now();
-        let acc = self.surface_accelerations();
-        self.predict(&acc, dt);
+        self.surface_accelerations();
+        self.predict(dt);
         let n_star = self.number_density_now();
         let dirichlet = self.dirichlet_flags(&n_star);
         self.mark_pressure_walls(&dirichlet);
@@ -163,9 +163,9 @@ impl Simulation {
         let t = Instant::now();
         let n_k = self.number_density_now();
         let ts = Instant::now();
-        let acc = self.surface_accelerations();
+        self.surface_accelerations();
         st.surface_ms = ms(ts);
-        self.predict(&acc, dt);
+        self.predict(dt);
         let n_star = self.number_density_now();
         let dirichlet = self.dirichlet_flags(&n_star);
         st.explicit_ms = ms(t);
@@ -271,9 +271,10 @@ impl Simulation {
             .collect()
     }
 
-    /// Step 2: surface-tension stage (explicit, at r^k); accelerations per fluid particle.
-    /// The models' classification is kept in `self.surface`.
-    fn surface_accelerations(&mut self) -> Vec<Vec3> {
+    /// Step 2: surface-tension stage (explicit, at r^k). The accelerations per fluid particle
+    /// and the models' classification are kept in `self.surface` (the predictor and the
+    /// frames read them there).
+    fn surface_accelerations(&mut self) {
         let mut acc = vec![Vec3::zeros(); self.particles.n_fluid()];
         let ctx = SurfaceContext {
             cloud: self.cloud(),
@@ -295,19 +296,18 @@ impl Simulation {
                 report.clamped += r.clamped;
             }
         }
-        report.accel = acc.clone();
+        report.accel = acc;
         self.surface = report;
-        acc
     }
 
     /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`; pinned
     /// inner particles get the wall's velocity (0, fixed plate) instead (V-pred, METHOD A12).
-    fn predict(&mut self, acc: &[Vec3], dt: f64) {
+    fn predict(&mut self, dt: f64) {
         let nf = self.particles.n_fluid();
         let nu = self.liquid.viscosity / self.liquid.density;
         let (c, nl, lap, g) = (self.cloud(), &self.nl, &self.radii.lap, self.gravity);
         let vel = &self.particles.vel;
-        let pinned = &self.surface.pinned;
+        let (pinned, acc) = (&self.surface.pinned, &self.surface.accel);
         let u_star: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
