@@ -49,7 +49,14 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
     );
     let mut g = c.benchmark_group(label);
     g.sample_size(10).measurement_time(Duration::from_secs(8));
+    // A step that only filters the Verlet candidates, and one that needs the cell search.
     g.bench_function("neighbours", |b| b.iter(|| sim.search_neighbours()));
+    g.bench_function("neighbour_cell_search", |b| {
+        b.iter(|| {
+            sim.rebuild_neighbours();
+            sim.search_neighbours()
+        })
+    });
     let mut stats = Vec::new();
     g.bench_function("step", |b| {
         b.iter(|| stats.push(sim.step().expect("stable")))

@@ -1,4 +1,7 @@
-//! Uniform cell grid and fixed-radius neighbour lists (O(N), rebuilt every step).
+//! Uniform cell grid and fixed-radius neighbour lists (O(N)). The step keeps Verlet
+//! candidate lists (radius r_max + skin) and filters them every step
+//! ([`NeighborLists::filtered`]); the cell search runs only when a particle has moved more
+//! than half the skin.
 //!
 //! Cells have edge `r_max / CELLS_PER_RADIUS`; a query scans the `(2·2+1)^3` surrounding cells,
 //! one contiguous run of cells per (y, z) row. Static solid particles are binned once; fluid
@@ -203,6 +206,64 @@ impl NeighborLists {
         self.j.extend_from_slice(&other.j);
     }
 
+    /// The exact lists (near part r² < `r_near2`, then r² < `r_max2`) of the query slots
+    /// `slots`, taken from these lists built with a larger radius (Verlet candidates):
+    /// order within each part follows the candidates, so the result does not depend on the
+    /// thread count.
+    pub fn filtered(&self, slots: &[u32], pos: &[Vec3], r_near2: f64, r_max2: f64) -> Self {
+        let chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> = slots
+            .par_chunks(CHUNK)
+            .map(|ss| {
+                let mut lens = Vec::with_capacity(ss.len());
+                let mut nears = Vec::with_capacity(ss.len());
+                let mut out = Vec::with_capacity(ss.len() * 64);
+                let mut far = Vec::with_capacity(128);
+                for &s in ss {
+                    let p = pos[self.query[s as usize] as usize];
+                    let begin = out.len();
+                    far.clear();
+                    for &j in self.all(s as usize) {
+                        let d2 = (pos[j as usize] - p).norm_squared();
+                        if d2 < r_near2 {
+                            out.push(j);
+                        } else if d2 < r_max2 {
+                            far.push(j);
+                        }
+                    }
+                    nears.push((out.len() - begin) as u32);
+                    out.extend_from_slice(&far);
+                    lens.push((out.len() - begin) as u32);
+                }
+                (lens, nears, out)
+            })
+            .collect();
+        let query = slots.iter().map(|&s| self.query[s as usize]).collect();
+        Self::from_chunks(query, chunks)
+    }
+
+    /// Concatenate per-chunk (lengths, near lengths, indices) into one CSR.
+    fn from_chunks(query: Vec<u32>, chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)>) -> Self {
+        let mut start = Vec::with_capacity(query.len() + 1);
+        let mut near_end = Vec::with_capacity(query.len());
+        let total: usize = chunks.iter().map(|c| c.2.len()).sum();
+        let mut j = Vec::with_capacity(total);
+        start.push(0u32);
+        for (lens, nears, out) in chunks {
+            for (l, n) in lens.iter().zip(&nears) {
+                let s = *start.last().expect("start non-empty");
+                near_end.push(s + n);
+                start.push(s + l);
+            }
+            j.extend_from_slice(&out);
+        }
+        Self {
+            query,
+            start,
+            near_end,
+            j,
+        }
+    }
+
     /// Find, for every particle in `query`, its neighbours among the particles of all `bins`
     /// (self excluded), at squared distance < `r_max2`; the near part has r² < `r_near2`.
     pub fn build(
@@ -276,31 +337,63 @@ impl NeighborLists {
                 (lens, nears, out)
             })
             .collect();
-        let mut start = Vec::with_capacity(query.len() + 1);
-        let mut near_end = Vec::with_capacity(query.len());
-        let total: usize = chunks.iter().map(|c| c.2.len()).sum();
-        let mut j = Vec::with_capacity(total);
-        start.push(0u32);
-        for (lens, nears, out) in chunks {
-            for (l, n) in lens.iter().zip(&nears) {
-                let s = *start.last().expect("start non-empty");
-                near_end.push(s + n);
-                start.push(s + l);
-            }
-            j.extend_from_slice(&out);
-        }
-        Self {
-            query,
-            start,
-            near_end,
-            j,
-        }
+        Self::from_chunks(query, chunks)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Verlet candidates within 3.1 + 0.6 built once, particles moved by less than half the
+    /// skin, then filtered: exactly the brute-force lists at the new positions, near part
+    /// first.
+    #[test]
+    fn filtered_candidates_match_brute_force_after_a_move() {
+        let mut s = 987654321u64;
+        let mut rnd = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut pos = Vec::new();
+        for i in 0..9 {
+            for j in 0..8 {
+                for k in 0..7 {
+                    pos.push(Vec3::new(i as f64, j as f64, k as f64));
+                }
+            }
+        }
+        let grid = CellGrid::new(Vec3::new(-2.0, -2.0, -2.0), Vec3::new(11.0, 10.0, 9.0), 3.7);
+        let bins = Bins::build(&grid, &pos, 0..pos.len());
+        let q: Vec<u32> = (0..pos.len() as u32).collect();
+        let cand = NeighborLists::build(&grid, &pos, &[&bins], q, 3.7 * 3.7, 3.7 * 3.7);
+        // Each coordinate moves by at most 0.17, so each particle by < 0.3 = skin / 2.
+        let moved: Vec<Vec3> = pos
+            .iter()
+            .map(|p| p + Vec3::new(0.34 * rnd(), 0.34 * rnd(), 0.34 * rnd()))
+            .collect();
+        let slots: Vec<u32> = (0..pos.len() as u32).step_by(2).collect();
+        let nl = cand.filtered(&slots, &moved, 2.1 * 2.1, 3.1 * 3.1);
+        assert_eq!(nl.len(), slots.len());
+        for (k, &qi) in nl.query.iter().enumerate() {
+            let bf = |lo: f64, hi: f64| -> Vec<u32> {
+                (0..moved.len() as u32)
+                    .filter(|&j| {
+                        let d = (moved[j as usize] - moved[qi as usize]).norm();
+                        j != qi && d >= lo && d < hi
+                    })
+                    .collect()
+            };
+            let mut near = nl.near(k).to_vec();
+            near.sort();
+            assert_eq!(near, bf(0.0, 2.1));
+            let mut far = nl.all(k)[nl.near(k).len()..].to_vec();
+            far.sort();
+            assert_eq!(far, bf(2.1, 3.1));
+        }
+    }
 
     #[test]
     fn cell_lists_match_brute_force() {

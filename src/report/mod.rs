@@ -213,7 +213,7 @@ fn summary_rows(v: &Value) -> Vec<(String, String)> {
     rows
 }
 
-const KNOWN_KEYS: [&str; 20] = [
+const KNOWN_KEYS: [&str; 21] = [
     "scenario",
     "status",
     "message",
@@ -226,6 +226,7 @@ const KNOWN_KEYS: [&str; 20] = [
     "peak_memory_mb",
     "ppe_iterations",
     "ppe_rows_mean",
+    "neighbour_searches",
     "threads",
     "stability",
     "final_state",

@@ -201,6 +201,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let started = Instant::now();
     let fluid_at_start = sim.particles.n_fluid();
     let mut status = "completed";
+    let mut searches = 0u64;
     let mut message = None;
     while sim.steps < total {
         if INTERRUPTED.load(Ordering::SeqCst) {
@@ -214,6 +215,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 step_ms.push(t.elapsed().as_secs_f64() * 1e3);
                 iters.push(st.ppe_iterations as f64);
                 rows_sum += st.ppe_rows as f64;
+                searches += u64::from(st.neighbour_rebuild);
                 for (acc, v) in phases.iter_mut().zip([
                     st.neighbours_ms,
                     st.explicit_ms,
@@ -304,6 +306,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     summary.ms_per_step = Stat::of(&step_ms);
     summary.ppe_iterations = Stat::of(&iters);
     summary.ppe_rows_mean = rows_sum / n;
+    summary.neighbour_searches = searches;
     summary.peak_memory_mb = io::memory::peak_memory_mb();
     summary.particles.fluid_final = sim.particles.n_fluid();
     summary.particles.removed = sim.removed;

@@ -81,6 +81,10 @@ pub struct Summary {
     pub ppe_iterations: Stat,
     /// Mean number of PPE unknowns.
     pub ppe_rows_mean: f64,
+    /// Steps whose neighbour lists needed a cell search (the others only filtered the
+    /// Verlet candidates; `numerics.neighbour_skin`).
+    #[serde(default)]
+    pub neighbour_searches: u64,
     /// Threads used.
     pub threads: usize,
     /// Time-step limits checked before the run.

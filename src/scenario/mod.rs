@@ -87,9 +87,15 @@ pub struct Numerics {
     /// Run even if dt exceeds a stability limit.
     #[serde(default)]
     pub allow_unstable_dt: bool,
-    /// Re-sort fluid particles by cell every this many steps (0 = never).
+    /// Re-sort fluid particles by cell at a neighbour rebuild once this many steps have
+    /// passed since the last sort (0 = never).
     #[serde(default = "d_resort")]
     pub resort_every: u64,
+    /// Verlet skin of the neighbour lists [l0]: the cell search lists every pair within
+    /// r_max + skin and runs again only when a fluid particle has moved more than half the
+    /// skin; each step filters those candidates to the exact radii (0 = search every step).
+    #[serde(default = "d_skin")]
+    pub neighbour_skin: f64,
     /// A velocity above `blowup_courant · l0 / dt` marks the run as diverged.
     #[serde(default = "d_blowup")]
     pub blowup_courant: f64,
@@ -347,6 +353,9 @@ fn d_courant() -> f64 {
 }
 fn d_resort() -> u64 {
     20
+}
+fn d_skin() -> f64 {
+    0.4
 }
 fn d_blowup() -> f64 {
     1.0

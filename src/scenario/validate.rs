@@ -85,6 +85,15 @@ pub fn validate(sc: &Scenario) -> Check {
         positive("numerics.velocity_scale", v)?;
     }
     positive("numerics.blowup_courant", n.blowup_courant)?;
+    if !(n.neighbour_skin >= 0.0 && n.neighbour_skin <= 2.0) {
+        return Err((
+            "numerics.neighbour_skin".into(),
+            format!(
+                "must be in [0, 2] l0 (0 = search every step), got {}",
+                n.neighbour_skin
+            ),
+        ));
+    }
 
     let p = &sc.pressure;
     match p.solver.as_str() {

@@ -47,6 +47,8 @@ pub struct StepStats {
     pub dirichlet: usize,
     /// Fluid particles removed for leaving the domain in this step.
     pub removed: usize,
+    /// Whether the neighbour lists needed a cell search this step (Verlet skin exceeded).
+    pub neighbour_rebuild: bool,
 }
 
 impl StepStats {
