@@ -112,9 +112,15 @@ pub fn free_drop(
     let nf = sim.particles.n_fluid();
     // The drop's own surface: satellites that left the main body are not its shape.
     let body = crate::measure::main_body(&sim.particles.pos[..nf], 1.5 * l0);
+    // The wetting model's surface particles; without a model (`wetting.model = "none"`),
+    // the pressure's free-surface particles.
+    let on_surface = |i: usize| match sim.surface.class.get(i) {
+        Some(k) => k.is_surface(),
+        None => sim.free_surface.get(i).copied().unwrap_or(false),
+    };
     let radii: Vec<f64> = body
         .iter()
-        .filter(|&&i| sim.surface.class.get(i).is_some_and(|k| k.is_surface()))
+        .filter(|&&i| on_surface(i))
         .map(|&i| (sim.particles.pos[i] - c).norm())
         .collect();
     let m = radii.len().max(1) as f64;

@@ -168,24 +168,32 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             }
             let sc = nureru::calibrate::reference_scenario(radius, steps, &set)?;
             let d = nureru::calibrate::free_drop(sc, average_from, true)?;
+            // Without surface tension (`wetting.model = "none"`) there is no Laplace
+            // pressure to compare with: say so instead of printing NaN.
+            let (ratio, suggested) = if d.laplace > 0.0 {
+                (
+                    format!("ratio {:.3}", d.core_pressure / d.laplace),
+                    format!("{:.3}", d.suggested_factor()),
+                )
+            } else {
+                ("no surface tension".into(), "n/a".into())
+            };
             println!(
                 "free drop: {} particles, R = {radius} l0, {steps} steps
   core pressure  {:.1} Pa (mean of steps {average_from}..{steps})
-  2 gamma / R    {:.1} Pa  (ratio {:.3})
+  2 gamma / R    {:.1} Pa  ({ratio})
   surface radius {:.2}..{:.2} l0, spread {:.2} %
   speed          {:.3} m/s rms, {:.3} m/s max (spurious currents: the drop should be at rest)
-  calibration_relaxed used {:.3}; to match 2 gamma / R: {:.3}",
+  calibration_relaxed used {:.3}; to match 2 gamma / R: {suggested}",
                 d.particles,
                 d.core_pressure,
                 d.laplace,
-                d.core_pressure / d.laplace,
                 d.radius_range_l0.0,
                 d.radius_range_l0.1,
                 100.0 * d.radius_spread,
                 d.speed_rms_max.0,
                 d.speed_rms_max.1,
                 d.relaxed_factor,
-                d.suggested_factor()
             );
             Ok(ExitCode::SUCCESS)
         }

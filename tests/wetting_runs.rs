@@ -92,6 +92,28 @@ fn free_drop_shows_the_laplace_pressure() {
     );
 }
 
+/// The projection alone makes no flow: a free lattice drop without surface tension or
+/// gravity stays exactly at rest with zero pressure, so the spurious currents of the drop
+/// with surface tension come from how the surface force enters the step.
+#[test]
+fn free_drop_without_forces_stays_at_rest() {
+    let set = ["wetting.model=\"none\"".to_string()];
+    let sc = reference_scenario(10.0, 200, &set).unwrap();
+    let d = free_drop(sc, 100, false).expect("stable");
+    assert!(
+        d.speed_rms_max.1 < 1e-12,
+        "speed {:e} m/s",
+        d.speed_rms_max.1
+    );
+    assert!(
+        d.core_pressure.abs() < 1e-9,
+        "core {:e} Pa",
+        d.core_pressure
+    );
+    let (lo, hi) = d.radius_range_l0;
+    assert!(lo > 8.5 && hi < 10.0, "surface radius {lo:.2}..{hi:.2} l0");
+}
+
 /// METHOD §12.7 test 2, second half: the free drop stays round (surface radius spread ≤ 5 %).
 #[test]
 #[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 4.7 % at 500, 6.8 % at 2000 (surface radius 7.7..11.2 l0), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
