@@ -222,14 +222,16 @@ impl NeighborLists {
                     let p = pos[self.query[s as usize] as usize];
                     let begin = out.len();
                     far.clear();
-                    for &j in self.all(s as usize) {
-                        let d2 = (pos[j as usize] - p).norm_squared();
-                        if d2 < r_near2 {
-                            out.push(j);
-                        } else if d2 < r_max2 {
-                            far.push(j);
-                        }
-                    }
+                    let cand = self.all(s as usize);
+                    split_by_distance(
+                        cand,
+                        cand.iter().map(|&j| pos[j as usize]),
+                        p,
+                        u32::MAX,
+                        (r_near2, r_max2),
+                        &mut out,
+                        &mut far,
+                    );
                     nears.push((out.len() - begin) as u32);
                     out.extend_from_slice(&far);
                     lens.push((out.len() - begin) as u32);
@@ -316,17 +318,15 @@ impl NeighborLists {
                                 let Some(range) = b.row(x0, x1, y, z) else {
                                     continue;
                                 };
-                                for (&j, pj) in b.items[range.clone()].iter().zip(&b.pos[range]) {
-                                    let d2 = (pj - p).norm_squared();
-                                    if j == qi {
-                                        continue;
-                                    }
-                                    if d2 < r_near2 {
-                                        out.push(j);
-                                    } else if d2 < r_max2 {
-                                        far.push(j);
-                                    }
-                                }
+                                split_by_distance(
+                                    &b.items[range.clone()],
+                                    b.pos[range].iter().copied(),
+                                    p,
+                                    qi,
+                                    (r_near2, r_max2),
+                                    &mut out,
+                                    &mut far,
+                                );
                             }
                         }
                     }
@@ -339,6 +339,37 @@ impl NeighborLists {
             .collect();
         Self::from_chunks(query, chunks)
     }
+}
+
+/// Append the `items` (at `positions`) within r² < `r_near2` of `p` to `near` and those with
+/// `r_near2` ≤ r² < `r_max2` to `far`, skipping `skip` (the query itself), in input order.
+/// Branch-free: every item is written to both lists and the counts advance by the tests,
+/// because the near/far/out decision is unpredictable and mispredictions dominated the
+/// branchy loop.
+#[inline]
+fn split_by_distance(
+    items: &[u32],
+    positions: impl Iterator<Item = Vec3>,
+    p: Vec3,
+    skip: u32,
+    (r_near2, r_max2): (f64, f64),
+    near: &mut Vec<u32>,
+    far: &mut Vec<u32>,
+) {
+    let (base_n, base_f) = (near.len(), far.len());
+    near.resize(base_n + items.len(), 0);
+    far.resize(base_f + items.len(), 0);
+    let (mut n, mut f) = (base_n, base_f);
+    for (&j, q) in items.iter().zip(positions) {
+        let d2 = (q - p).norm_squared();
+        let other = j != skip;
+        near[n] = j;
+        far[f] = j;
+        n += usize::from(other & (d2 < r_near2));
+        f += usize::from(other & (d2 >= r_near2) & (d2 < r_max2));
+    }
+    near.truncate(n);
+    far.truncate(f);
 }
 
 #[cfg(test)]
