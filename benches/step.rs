@@ -82,16 +82,24 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
 fn bench_wetting(c: &mut Criterion) {
     let mut g = c.benchmark_group("glass-paper");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
-    for model in ["kondo", "natsume"] {
-        let mut sim = case("glass", &[&format!("wetting.model=\"{model}\"")]);
+    // `natsume-skin0` searches the cells every step (no Verlet candidates): the same-run
+    // baseline of `numerics.neighbour_skin`.
+    for (label, model, skin) in [
+        ("kondo", "kondo", "0.4"),
+        ("natsume", "natsume", "0.4"),
+        ("natsume-skin0", "natsume", "0"),
+    ] {
+        let m = format!("wetting.model=\"{model}\"");
+        let s = format!("numerics.neighbour_skin={skin}");
+        let mut sim = case("glass", &[&m, &s]);
         for _ in 0..45 {
             sim.step().expect("stable warm-up");
         }
         let mut stats = Vec::new();
-        g.bench_function(model, |b| {
+        g.bench_function(label, |b| {
             b.iter(|| stats.push(sim.step().expect("stable")))
         });
-        report(&format!("glass-paper/{model}"), &stats);
+        report(&format!("glass-paper/{label}"), &stats);
     }
     g.finish();
 }
