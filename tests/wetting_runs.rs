@@ -116,7 +116,7 @@ fn free_drop_without_forces_stays_at_rest() {
 
 /// METHOD §12.7 test 2, second half: the free drop stays round (surface radius spread ≤ 5 %).
 #[test]
-#[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 4.7 % at 500, 6.8 % at 2000 (surface radius 7.7..11.2 l0), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
+#[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 7.3 % at 2000 (surface radius 7.3..11.4 l0, 0.22 m/s rms), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
 fn free_drop_stays_round() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
     let d = free_drop(sc, 500, false).expect("stable");
