@@ -72,6 +72,15 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
             pcg::solve(&sys.a, &sys.b, &mut x, p.tolerance, p.max_iterations)
         })
     });
+    // The same solve kept on one thread (same result): the baseline of the two halves.
+    nureru::pressure::pcg_halves::set_split(false);
+    g.bench_function("ppe_solve_one_thread", |b| {
+        b.iter(|| {
+            let mut x = sys.x0.clone();
+            pcg::solve(&sys.a, &sys.b, &mut x, p.tolerance, p.max_iterations)
+        })
+    });
+    nureru::pressure::pcg_halves::set_split(true);
     g.finish();
     report(label, &stats);
 }
@@ -91,13 +100,23 @@ fn bench_wetting(c: &mut Criterion) {
     ] {
         let m = format!("wetting.model=\"{model}\"");
         let s = format!("numerics.neighbour_skin={skin}");
-        let mut sim = case("glass", &[&m, &s]);
-        for _ in 0..45 {
-            sim.step().expect("stable warm-up");
-        }
+        let start = || {
+            let mut sim = case("glass", &[&m, &s]);
+            for _ in 0..45 {
+                sim.step().expect("stable warm-up");
+            }
+            sim
+        };
+        let mut sim = start();
         let mut stats = Vec::new();
+        // The Kondo glass drop (30°) blows up after ~1,500 steps (README, Known problems):
+        // a diverged drop is started again (that one iteration is in criterion's sample, not
+        // in the phase split printed below).
         g.bench_function(label, |b| {
-            b.iter(|| stats.push(sim.step().expect("stable")))
+            b.iter(|| match sim.step() {
+                Ok(st) => stats.push(st),
+                Err(_) => sim = start(),
+            })
         });
         report(&format!("glass-paper/{label}"), &stats);
     }

@@ -128,6 +128,11 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     );
     let queue = Mutex::new(todo.iter().enumerate());
     let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());
+    // Several runs at once already keep the cores busy: their PPE solves stay on one
+    // thread each (same results, see `pressure::pcg_halves`).
+    if args.jobs > 1 {
+        crate::pressure::pcg_halves::set_split(false);
+    }
     std::thread::scope(|s| {
         for _ in 0..args.jobs.max(1) {
             s.spawn(|| {

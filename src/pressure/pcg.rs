@@ -4,13 +4,17 @@
 //! Each iteration makes two parallel passes: the product `q = A p` fused with `p·q`, and one
 //! update pass (x, r, z) fused with `r·z` and `r·r`. Work is split in fixed chunks of
 //! [`reduce::CHUNK`] rows (a small system runs on one thread, without scheduling overhead),
-//! and partial sums are added in chunk order.
+//! and partial sums are added in chunk order. Mid-sized systems (1,024 rows up to two
+//! chunks) use [`super::pcg_halves`] instead.
 
 use super::csr::Csr;
 use crate::reduce;
 
 /// Rows per parallel chunk of the solver (fixed for determinism).
 const CHUNK: usize = 4096;
+/// From this many rows up to two chunks, the solve runs in two halves on two threads
+/// ([`super::pcg_halves`]); smaller systems stay on one thread.
+const HALVES_MIN: usize = 1024;
 use rayon::prelude::*;
 
 /// Outcome of a solve.
@@ -34,6 +38,14 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
             iterations: 0,
             residual: 0.0,
             converged: true,
+        };
+    }
+    if (HALVES_MIN..2 * CHUNK).contains(&n) {
+        let (iterations, rnorm) = super::pcg_halves::solve(a, b, x, tol * bnorm, max_iter);
+        return SolveInfo {
+            iterations,
+            residual: rnorm / bnorm,
+            converged: rnorm <= tol * bnorm,
         };
     }
     let inv_diag: Vec<f64> = a
