@@ -265,6 +265,19 @@ fn negative_l0_names_key_and_line() {
 }
 
 #[test]
+fn negative_neighbour_skin_names_key_and_line() {
+    let text = BASE.replace("steps = 1", "steps = 1\nneighbour_skin = -0.5");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert_names(
+        &e,
+        "numerics.neighbour_skin",
+        line_of(&text, "neighbour_skin =", 1),
+    );
+    assert!(e.to_string().contains("-0.5"), "{e}");
+}
+
+#[test]
 fn zero_dt_names_key_and_line() {
     let text = BASE.replace("dt = 1.0e-5", "dt = 0.0");
     let e = parse_err(&text);
