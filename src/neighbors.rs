@@ -211,34 +211,12 @@ impl NeighborLists {
     /// order within each part follows the candidates, so the result does not depend on the
     /// thread count.
     pub fn filtered(&self, slots: &[u32], pos: &[Vec3], r_near2: f64, r_max2: f64) -> Self {
-        let chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> = slots
-            .par_chunks(CHUNK)
-            .map(|ss| {
-                let mut lens = Vec::with_capacity(ss.len());
-                let mut nears = Vec::with_capacity(ss.len());
-                let mut out = Vec::with_capacity(ss.len() * 64);
-                let mut far = Vec::with_capacity(128);
-                for &s in ss {
-                    let p = pos[self.query[s as usize] as usize];
-                    let begin = out.len();
-                    far.clear();
-                    let cand = self.all(s as usize);
-                    split_by_distance(
-                        cand,
-                        cand.iter().map(|&j| pos[j as usize]),
-                        p,
-                        u32::MAX,
-                        (r_near2, r_max2),
-                        &mut out,
-                        &mut far,
-                    );
-                    nears.push((out.len() - begin) as u32);
-                    out.extend_from_slice(&far);
-                    lens.push((out.len() - begin) as u32);
-                }
-                (lens, nears, out)
-            })
-            .collect();
+        let chunks = chunked_lists(slots, |s, near, far| {
+            let p = pos[self.query[s as usize] as usize];
+            let cand = self.all(s as usize);
+            let at = cand.iter().map(|&j| pos[j as usize]);
+            split_by_distance(cand, at, p, u32::MAX, (r_near2, r_max2), near, far);
+        });
         let query = slots.iter().map(|&s| self.query[s as usize]).collect();
         Self::from_chunks(query, chunks)
     }
@@ -277,68 +255,80 @@ impl NeighborLists {
         r_max2: f64,
     ) -> Self {
         let reach = CELLS_PER_RADIUS;
-        let chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> = query
-            .par_chunks(CHUNK)
-            .map(|qs| {
-                let mut lens = Vec::with_capacity(qs.len());
-                let mut nears = Vec::with_capacity(qs.len());
-                let mut out = Vec::with_capacity(qs.len() * 64);
-                let mut far = Vec::with_capacity(128);
-                for &qi in qs {
-                    let p = pos[qi as usize];
-                    let c = grid.coords(&p);
-                    let begin = out.len();
-                    far.clear();
-                    for dz in -reach..=reach {
-                        let z = c[2] + dz;
-                        if z < 0 || z >= grid.dims[2] {
-                            continue;
-                        }
-                        let gz = grid.gap(p.z, z, 2);
-                        for dy in -reach..=reach {
-                            let y = c[1] + dy;
-                            if y < 0 || y >= grid.dims[1] {
-                                continue;
-                            }
-                            // Only the x extent the sphere of radius r_max reaches in this row.
-                            let gy = grid.gap(p.y, y, 1);
-                            let rem = r_max2 - gy * gy - gz * gz;
-                            if rem < 0.0 {
-                                continue;
-                            }
-                            let half = rem.sqrt();
-                            let x0 =
-                                (((p.x - half - grid.origin.x) / grid.cell).floor() as i64).max(0);
-                            let x1 = (((p.x + half - grid.origin.x) / grid.cell).floor() as i64)
-                                .min(grid.dims[0] - 1);
-                            if x0 > x1 {
-                                continue;
-                            }
-                            for b in bins {
-                                let Some(range) = b.row(x0, x1, y, z) else {
-                                    continue;
-                                };
-                                split_by_distance(
-                                    &b.items[range.clone()],
-                                    b.pos[range].iter().copied(),
-                                    p,
-                                    qi,
-                                    (r_near2, r_max2),
-                                    &mut out,
-                                    &mut far,
-                                );
-                            }
-                        }
-                    }
-                    nears.push((out.len() - begin) as u32);
-                    out.extend_from_slice(&far);
-                    lens.push((out.len() - begin) as u32);
+        let chunks = chunked_lists(&query, |qi, out, far| {
+            let p = pos[qi as usize];
+            let c = grid.coords(&p);
+            for dz in -reach..=reach {
+                let z = c[2] + dz;
+                if z < 0 || z >= grid.dims[2] {
+                    continue;
                 }
-                (lens, nears, out)
-            })
-            .collect();
+                let gz = grid.gap(p.z, z, 2);
+                for dy in -reach..=reach {
+                    let y = c[1] + dy;
+                    if y < 0 || y >= grid.dims[1] {
+                        continue;
+                    }
+                    // Only the x extent the sphere of radius r_max reaches in this row.
+                    let gy = grid.gap(p.y, y, 1);
+                    let rem = r_max2 - gy * gy - gz * gz;
+                    if rem < 0.0 {
+                        continue;
+                    }
+                    let half = rem.sqrt();
+                    let x0 = (((p.x - half - grid.origin.x) / grid.cell).floor() as i64).max(0);
+                    let x1 = (((p.x + half - grid.origin.x) / grid.cell).floor() as i64)
+                        .min(grid.dims[0] - 1);
+                    if x0 > x1 {
+                        continue;
+                    }
+                    for b in bins {
+                        let Some(range) = b.row(x0, x1, y, z) else {
+                            continue;
+                        };
+                        split_by_distance(
+                            &b.items[range.clone()],
+                            b.pos[range].iter().copied(),
+                            p,
+                            qi,
+                            (r_near2, r_max2),
+                            out,
+                            far,
+                        );
+                    }
+                }
+            }
+        });
         Self::from_chunks(query, chunks)
     }
+}
+
+/// Per-chunk (lengths, near lengths, indices) of the lists of `queries`: `fill(q, near, far)`
+/// appends query q's near neighbours to `near` and its far ones to `far` (which starts
+/// empty); the far part is stored after the near part. Fixed chunks keep the lists
+/// independent of the thread count.
+fn chunked_lists(
+    queries: &[u32],
+    fill: impl Fn(u32, &mut Vec<u32>, &mut Vec<u32>) + Sync,
+) -> Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> {
+    queries
+        .par_chunks(CHUNK)
+        .map(|qs| {
+            let mut lens = Vec::with_capacity(qs.len());
+            let mut nears = Vec::with_capacity(qs.len());
+            let mut out = Vec::with_capacity(qs.len() * 64);
+            let mut far = Vec::with_capacity(128);
+            for &q in qs {
+                let begin = out.len();
+                far.clear();
+                fill(q, &mut out, &mut far);
+                nears.push((out.len() - begin) as u32);
+                out.extend_from_slice(&far);
+                lens.push((out.len() - begin) as u32);
+            }
+            (lens, nears, out)
+        })
+        .collect()
 }
 
 /// Append the `items` (at `positions`) within r² < `r_near2` of `p` to `near` and those with
