@@ -26,3 +26,5 @@ pub mod scenario;
 pub mod stability;
 pub mod step;
 pub mod sweep;
+#[cfg(test)]
+mod test_rng;

@@ -371,13 +371,8 @@ mod tests {
     /// first.
     #[test]
     fn filtered_candidates_match_brute_force_after_a_move() {
-        let mut s = 987654321u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut u = crate::test_rng::uniform(987654321);
+        let mut rnd = || u() - 0.5;
         let mut pos = Vec::new();
         for i in 0..9 {
             for j in 0..8 {
@@ -420,13 +415,8 @@ mod tests {
     fn cell_lists_match_brute_force() {
         // Perturbed lattice, deterministic pseudo-random offsets.
         let mut pos = Vec::new();
-        let mut s = 12345u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 11) as f64 / (1u64 << 53) as f64) - 0.5
-        };
+        let mut u = crate::test_rng::uniform(12345);
+        let mut rnd = || u() - 0.5;
         for i in 0..9 {
             for j in 0..8 {
                 for k in 0..7 {

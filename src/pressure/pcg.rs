@@ -150,13 +150,7 @@ mod tests {
     fn pcg_matches_direct_cholesky_solve() {
         // SPD system: graph Laplacian of a random sparse graph plus a positive diagonal.
         let n = 3000;
-        let mut s = 7u64;
-        let mut rnd = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(7);
         let mut dense = DMatrix::<f64>::zeros(n, n);
         for i in 0..n {
             for _ in 0..6 {

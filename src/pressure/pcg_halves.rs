@@ -226,13 +226,7 @@ mod tests {
     /// An SPD system: a random weighted graph Laplacian on a ring with chords, plus a
     /// positive diagonal.
     fn system(n: usize) -> (Csr, Vec<f64>) {
-        let mut seed = 11u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(11);
         let mut rows: Vec<Vec<(u32, f64)>> = (0..n).map(|i| vec![(i as u32, 0.0)]).collect();
         let link = |i: usize, j: usize, w: f64, rows: &mut Vec<Vec<(u32, f64)>>| {
             rows[i][0].1 += w;
