@@ -3,7 +3,8 @@
 //! ([`NeighborLists::filtered`]); the cell search runs only when a particle has moved more
 //! than half the skin.
 //!
-//! Cells have edge `r_max / CELLS_PER_RADIUS`; a query scans the `(2·2+1)^3` surrounding cells,
+//! Cells have edge `r_max / CELLS_PER_RADIUS`; a query scans the `(2·2+1)^3` surrounding cells
+//! (more when it asks for a larger radius than the grid's),
 //! one contiguous run of cells per (y, z) row. Static solid particles are binned once; fluid
 //! particles are binned every step, so wall particles far from any fluid cost nothing.
 //!
@@ -254,7 +255,9 @@ impl NeighborLists {
         r_near2: f64,
         r_max2: f64,
     ) -> Self {
-        let reach = CELLS_PER_RADIUS;
+        // Cells to scan on each side: enough for r_max, also when r_max exceeds the radius
+        // the grid was made for (Verlet candidates with a skin).
+        let reach = ((r_max2.sqrt() / grid.cell - 1e-9).ceil() as i64).max(1);
         let chunks = chunked_lists(&query, |qi, out, far| {
             let p = pos[qi as usize];
             let c = grid.coords(&p);
@@ -366,9 +369,9 @@ fn split_by_distance(
 mod tests {
     use super::*;
 
-    /// Verlet candidates within 3.1 + 0.6 built once, particles moved by less than half the
-    /// skin, then filtered: exactly the brute-force lists at the new positions, near part
-    /// first.
+    /// Verlet candidates within 3.1 + 0.6 built once on a grid made for 3.1 (as in a run),
+    /// particles moved by less than half the skin, then filtered: exactly the brute-force
+    /// lists at the new positions, near part first.
     #[test]
     fn filtered_candidates_match_brute_force_after_a_move() {
         let mut u = crate::test_rng::uniform(987654321);
@@ -377,11 +380,13 @@ mod tests {
         for i in 0..9 {
             for j in 0..8 {
                 for k in 0..7 {
-                    pos.push(Vec3::new(i as f64, j as f64, k as f64));
+                    let jitter = Vec3::new(0.6 * rnd(), 0.6 * rnd(), 0.6 * rnd());
+                    pos.push(Vec3::new(i as f64, j as f64, k as f64) + jitter);
                 }
             }
         }
-        let grid = CellGrid::new(Vec3::new(-2.0, -2.0, -2.0), Vec3::new(11.0, 10.0, 9.0), 3.7);
+        // The grid is made for 3.1, as in a run; the candidates reach further.
+        let grid = CellGrid::new(Vec3::new(-2.0, -2.0, -2.0), Vec3::new(11.0, 10.0, 9.0), 3.1);
         let bins = Bins::build(&grid, &pos, 0..pos.len());
         let q: Vec<u32> = (0..pos.len() as u32).collect();
         let cand = NeighborLists::build(&grid, &pos, &[&bins], q, 3.7 * 3.7, 3.7 * 3.7);
@@ -409,6 +414,22 @@ mod tests {
             far.sort();
             assert_eq!(far, bf(2.1, 3.1));
         }
+    }
+
+    /// A query near the bottom of its cell and a partner 3.3 below it: the cells within
+    /// two of the query's reach only 3.1 down, so a candidate radius of 3.7 must scan
+    /// further. After the partner moves up by 0.25 it is a 3.05 neighbour.
+    #[test]
+    fn candidates_beyond_the_grid_radius_are_found() {
+        let grid = CellGrid::new(Vec3::zeros(), Vec3::new(10.0, 10.0, 10.0), 3.1);
+        let mut pos = vec![Vec3::new(5.0, 5.0, 3.0 * 1.55 + 0.01)];
+        pos.push(pos[0] - Vec3::new(0.0, 0.0, 3.3));
+        let bins = Bins::build(&grid, &pos, 0..2);
+        let cand = NeighborLists::build(&grid, &pos, &[&bins], vec![0], 3.7 * 3.7, 3.7 * 3.7);
+        assert_eq!(cand.all(0), &[1]);
+        pos[1].z += 0.25;
+        let nl = cand.filtered(&[0], &pos, 2.1 * 2.1, 3.1 * 3.1);
+        assert_eq!((nl.near(0).len(), nl.all(0)), (0, &[1u32][..]));
     }
 
     #[test]

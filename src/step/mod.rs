@@ -69,7 +69,9 @@ impl Simulation {
         let n = &scenario.numerics;
         let radii = Radii::new(n.l0, n.re_grad, n.re_lap, n.re_nd);
         let particles = Particles::new(&built.fluid, &built.solid);
-        let grid = CellGrid::new(built.domain_min, built.domain_max, radii.max());
+        // Cells sized for the Verlet candidates' radius: their search scans two cells each side.
+        let r_list = radii.max() + n.neighbour_skin * n.l0;
+        let grid = CellGrid::new(built.domain_min, built.domain_max, r_list);
         let nf = particles.n_fluid();
         let mut sim = Simulation {
             liquid: scenario.liquid(),
