@@ -43,19 +43,19 @@ fn glass_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.2° against the Young 71.8°"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.6° against the Young 71.8°"]
 fn nylon_coarse_reaches_its_young_angle() {
     settles_near_young("nylon-coarse");
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 6.9 ms (run stops: drop lost >50 % of its particles)"]
+#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 7.2 ms (run stops: drop lost >50 % of its particles)"]
 fn paraffin_coarse_reaches_its_young_angle() {
     settles_near_young("paraffin-coarse");
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.9 ms (run stops: drop lost >50 % of its particles); at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up"]
+#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles); at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up"]
 fn a_150_degree_solid_gives_a_high_angle() {
     // The paraffin-coarse drop on the synthetic dispersive 150° solid of METHOD §12.6.
     let text = builtin::text("paraffin-coarse")
@@ -116,7 +116,7 @@ fn free_drop_without_forces_stays_at_rest() {
 
 /// METHOD §12.7 test 2, second half: the free drop stays round (surface radius spread ≤ 5 %).
 #[test]
-#[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 7.8 % at 2000 (0.22 m/s rms), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
+#[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 6.6-7.8 % at 2000 depending on round-off (0.21-0.22 m/s rms), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
 fn free_drop_stays_round() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
     let d = free_drop(sc, 500, false).expect("stable");
