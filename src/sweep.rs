@@ -129,7 +129,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     let queue = Mutex::new(todo.iter().enumerate());
     let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());
     // Several runs at once already keep the cores busy: their PPE solves stay on one
-    // thread each (same results, see `pressure::pcg_halves`).
+    // thread each while the sweep runs (same results, see `pressure::pcg_halves`).
     if args.jobs > 1 {
         crate::pressure::pcg_halves::set_split(false);
     }
@@ -151,6 +151,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
             });
         }
     });
+    crate::pressure::pcg_halves::set_split(true);
     bar.finish_and_clear();
     let mut done = done.into_inner().unwrap_or_default();
     done.sort_by_key(|d| d.0);
