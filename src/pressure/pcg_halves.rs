@@ -164,11 +164,7 @@ fn iterate(a: &Csr, halves: &mut [Half], s: &Shared, tol_abs: f64, max_iter: u32
 pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol_abs: f64, max_iter: u32) -> (u32, f64) {
     let n = a.n();
     let mid = n / 2;
-    let inv_diag: Vec<f64> = a
-        .diagonal()
-        .iter()
-        .map(|&d| if d != 0.0 { 1.0 / d } else { 1.0 })
-        .collect();
+    let inv_diag = super::pcg::jacobi(a);
     // r = b − A x, z = D⁻¹ r, p = z (row by row: no reduction involved).
     let r: Vec<f64> = (0..n).map(|i| b[i] - a.row_dot(i, x)).collect();
     let z: Vec<f64> = r.iter().zip(&inv_diag).map(|(r, d)| r * d).collect();
