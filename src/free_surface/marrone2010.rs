@@ -4,6 +4,7 @@
 use crate::kernel::{LatticeConstants, weight};
 use crate::operators::{Among, Cloud, moment_matrix};
 use crate::particles::Vec3;
+use nalgebra::Matrix3;
 
 /// Below this determinant M_i counts as singular (isolated particle → free surface).
 const SINGULAR_DET: f64 = 1e-12;
@@ -25,7 +26,17 @@ pub enum Normal {
 ///
 /// `Normal::Symmetric`: no normal (interior); `Normal::Singular`: M_i cannot be inverted.
 pub fn normal(i: usize, nbrs: &[u32], c: &Cloud, lc: &LatticeConstants) -> Normal {
-    let m = moment_matrix(i, nbrs, c, Among::All, lc);
+    normal_with_moments(&moment_matrix(i, nbrs, c, Among::All, lc), i, nbrs, c, lc)
+}
+
+/// [`normal`] from an M_i (eq. 24, all neighbours) the caller already has.
+pub fn normal_with_moments(
+    m: &Matrix3<f64>,
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    lc: &LatticeConstants,
+) -> Normal {
     if m.determinant().abs() < SINGULAR_DET {
         return Normal::Singular;
     }
@@ -79,7 +90,23 @@ pub fn is_surface(
     h: f64,
     scan: Among,
 ) -> bool {
-    match normal(i, nbrs, c, lc) {
+    decide(normal(i, nbrs, c, lc), i, nbrs, c, h, scan)
+}
+
+/// [`is_surface`] from an M_i (eq. 24, all neighbours) the caller already has.
+pub fn is_surface_with_moments(
+    m: &Matrix3<f64>,
+    i: usize,
+    nbrs: &[u32],
+    c: &Cloud,
+    lc: &LatticeConstants,
+    (h, scan): (f64, Among),
+) -> bool {
+    decide(normal_with_moments(m, i, nbrs, c, lc), i, nbrs, c, h, scan)
+}
+
+fn decide(n: Normal, i: usize, nbrs: &[u32], c: &Cloud, h: f64, scan: Among) -> bool {
+    match n {
         Normal::Singular => true,
         Normal::Symmetric => false,
         Normal::Unit(n) => umbrella_is_empty(i, &n, nbrs, c, h, scan),

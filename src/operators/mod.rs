@@ -79,15 +79,67 @@ pub fn moment_matrix(
     among: Among,
     lc: &LatticeConstants,
 ) -> Matrix3<f64> {
-    let mut m = Matrix3::zeros();
+    // The six distinct entries only (the full outer product costs nine products per pair).
+    let [mut xx, mut yy, mut zz, mut xy, mut xz, mut yz] = [0.0; 6];
     for_each_pair(i, nbrs, c, among, lc.re, |_, r, d, w| {
-        m += (r * r.transpose()) * (w / (d * d));
+        let s = w / (d * d);
+        let (sx, sy) = (r.x * s, r.y * s);
+        xx += r.x * sx;
+        yy += r.y * sy;
+        zz += r.z * r.z * s;
+        xy += r.y * sx;
+        xz += r.z * sx;
+        yz += r.z * sy;
     });
-    m * (3.0 / lc.n0)
+    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) * (3.0 / lc.n0)
 }
 
-/// Smallest eigenvalue of a symmetric 3×3 matrix (nalgebra's symmetric eigen-solver; METHOD
-/// §7.1.2 allows it in place of the Jacobi sweeps).
+/// Smallest eigenvalue of a symmetric 3×3 matrix, in closed form (the trigonometric solution
+/// of the characteristic cubic; METHOD §7.1.2 allows any eigen-solver in place of the Jacobi
+/// sweeps). About ten times cheaper than an iterative solver; agrees with nalgebra's
+/// symmetric eigen-solver to round-off (unit test).
 pub fn min_eigenvalue(m: &Matrix3<f64>) -> f64 {
-    m.symmetric_eigenvalues().min()
+    let off = m[(0, 1)].powi(2) + m[(0, 2)].powi(2) + m[(1, 2)].powi(2);
+    let q = (m[(0, 0)] + m[(1, 1)] + m[(2, 2)]) / 3.0;
+    if off == 0.0 {
+        return m[(0, 0)].min(m[(1, 1)]).min(m[(2, 2)]);
+    }
+    let (a, b, c) = (m[(0, 0)] - q, m[(1, 1)] - q, m[(2, 2)] - q);
+    let p = ((a * a + b * b + c * c + 2.0 * off) / 6.0).sqrt();
+    // det((M − qI)/p) / 2 = cos(3φ), clamped against round-off.
+    let det = a * (b * c - m[(1, 2)].powi(2)) - m[(0, 1)] * (m[(0, 1)] * c - m[(1, 2)] * m[(0, 2)])
+        + m[(0, 2)] * (m[(0, 1)] * m[(1, 2)] - b * m[(0, 2)]);
+    let r = (det / (2.0 * p * p * p)).clamp(-1.0, 1.0);
+    let phi = r.acos() / 3.0;
+    q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closed_form_min_eigenvalue_matches_the_iterative_solver() {
+        let mut u = crate::test_rng::uniform(7);
+        let mut cases: Vec<Matrix3<f64>> = (0..2000)
+            .map(|_| {
+                let a = Matrix3::from_fn(|_, _| 2.0 * u() - 1.0);
+                a * a.transpose() + Matrix3::identity() * (u() - 0.5)
+            })
+            .collect();
+        // Degenerate ones: diagonal, repeated eigenvalues, rank one, a flat-surface M_i.
+        cases.push(Matrix3::from_diagonal(&Vec3::new(0.7, 0.2, 1.1)));
+        cases.push(Matrix3::identity() * 0.9);
+        let v = Vec3::new(1.0, 2.0, -0.5);
+        cases.push(v * v.transpose());
+        cases.push(Matrix3::new(1.2, 0.0, 0.1, 0.0, 1.2, 0.1, 0.1, 0.1, 0.45));
+        for m in cases {
+            let want = m.symmetric_eigenvalues().min();
+            let got = min_eigenvalue(&m);
+            assert!(
+                (got - want).abs() <= 1e-10 * (1.0 + m.norm()),
+                "{m}: closed form {got}, iterative {want}"
+            );
+        }
+    }
 }

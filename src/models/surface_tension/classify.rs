@@ -158,7 +158,8 @@ impl Classifier {
         } else if lambda >= self.beta2 {
             false
         } else {
-            marrone2010::is_surface(i, near, c, grad, self.marrone_h, Among::All)
+            let scan = (self.marrone_h, Among::All);
+            marrone2010::is_surface_with_moments(&m, i, near, c, grad, scan)
         }
     }
 
