@@ -48,13 +48,21 @@ impl Csr {
             })
             .collect()
     }
+    /// Columns and values of row `r`. Sliced once, so that the loops over a row need no
+    /// bounds check on `col` and `val` (the product is ~60 % of a PPE solve).
+    #[inline]
+    pub fn row(&self, r: usize) -> (&[u32], &[f64]) {
+        let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+        (&self.col[a..b], &self.val[a..b])
+    }
+
     /// Row `r` of A times x, summed in stored order.
     #[inline]
     pub fn row_dot(&self, r: usize, x: &[f64]) -> f64 {
-        let (a, b) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+        let (col, val) = self.row(r);
         let mut s = 0.0;
-        for k in a..b {
-            s += self.val[k] * x[self.col[k] as usize];
+        for (&c, &v) in col.iter().zip(val) {
+            s += v * x[c as usize];
         }
         s
     }

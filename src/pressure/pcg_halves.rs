@@ -97,10 +97,10 @@ impl Half<'_> {
         let mut pq = 0.0;
         for (k, q) in self.q.iter_mut().enumerate() {
             let row = self.lo + k;
-            let (b, e) = (a.row_ptr[row] as usize, a.row_ptr[row + 1] as usize);
+            let (col, val) = a.row(row);
             let mut v = 0.0;
-            for m in b..e {
-                v += a.val[m] * s.p(a.col[m] as usize);
+            for (&c, &w) in col.iter().zip(val) {
+                v += w * s.p(c as usize);
             }
             *q = v;
             pq += v * s.p(row);
