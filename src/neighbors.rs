@@ -180,6 +180,11 @@ impl NeighborLists {
     pub fn all(&self, q: usize) -> &[u32] {
         &self.j[self.start[q] as usize..self.start[q + 1] as usize]
     }
+    /// Neighbours of query slot `q` with r_near ≤ r < r_max.
+    #[inline]
+    pub fn far(&self, q: usize) -> &[u32] {
+        &self.j[self.near_end[q] as usize..self.start[q + 1] as usize]
+    }
     /// Number of query particles.
     pub fn len(&self) -> usize {
         self.query.len()
@@ -212,11 +217,28 @@ impl NeighborLists {
     /// order within each part follows the candidates, so the result does not depend on the
     /// thread count.
     pub fn filtered(&self, slots: &[u32], pos: &[Vec3], r_near2: f64, r_max2: f64) -> Self {
+        self.filtered_with(slots, pos, (r_near2, r_max2), |_| (&[], &[]))
+    }
+
+    /// [`NeighborLists::filtered`], with `known(i)` = the (near, far) neighbours of query
+    /// particle i that are not among the candidates (e.g. the static solid neighbours of a
+    /// wall particle) appended to the near and far parts.
+    pub fn filtered_with<'a>(
+        &self,
+        slots: &[u32],
+        pos: &[Vec3],
+        (r_near2, r_max2): (f64, f64),
+        known: impl Fn(u32) -> (&'a [u32], &'a [u32]) + Sync,
+    ) -> Self {
         let chunks = chunked_lists(slots, |s, near, far| {
-            let p = pos[self.query[s as usize] as usize];
+            let i = self.query[s as usize];
+            let p = pos[i as usize];
             let cand = self.all(s as usize);
             let at = cand.iter().map(|&j| pos[j as usize]);
             split_by_distance(cand, at, p, u32::MAX, (r_near2, r_max2), near, far);
+            let (kn, kf) = known(i);
+            near.extend_from_slice(kn);
+            far.extend_from_slice(kf);
         });
         let query = slots.iter().map(|&s| self.query[s as usize]).collect();
         Self::from_chunks(query, chunks)

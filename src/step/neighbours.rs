@@ -1,5 +1,9 @@
 //! Step 1 of METHOD §9.1: the neighbour lists, filtered every step from Verlet candidates
 //! that a cell search renews when a fluid particle has moved more than half the skin.
+//!
+//! A wall particle's solid neighbours never change: they are listed once, the first time
+//! the wall comes within reach of the liquid, and only its liquid neighbours go through the
+//! cell search and the filter (the solid part was a third of every cell search).
 
 use super::Simulation;
 use crate::neighbors::{Bins, NeighborLists};
@@ -35,7 +39,12 @@ impl Simulation {
             .filter(|&s| reach[cand.query[s] as usize])
             .map(|s| s as u32)
             .collect();
-        nl.append(cand.filtered(&walls, pos, near2, max2));
+        let solid = &self.candidates.solid;
+        let known = |i: u32| {
+            let s = solid.slot[i as usize] as usize;
+            (solid.lists.near(s), solid.lists.far(s))
+        };
+        nl.append(cand.filtered_with(&walls, pos, (near2, max2), known));
         self.slot_of.clear();
         self.slot_of.resize(self.particles.len(), NO_ROW);
         for (s, &i) in nl.query.iter().enumerate() {
@@ -72,7 +81,23 @@ impl Simulation {
             .filter(|&j| reach[j])
             .map(|j| j as u32)
             .collect();
-        lists.append(NeighborLists::build(&self.grid, pos, &bins, walls, r2, r2));
+        let (near2, max2) = (self.radii.near().powi(2), self.radii.max().powi(2));
+        self.candidates.solid.add(
+            &walls,
+            &self.grid,
+            pos,
+            (&self.solid_bins, nf),
+            (near2, max2),
+        );
+        // Walls' candidates: liquid only (their solid neighbours are in `solid`).
+        lists.append(NeighborLists::build(
+            &self.grid,
+            pos,
+            &[&fluid_bins],
+            walls,
+            r2,
+            r2,
+        ));
         self.candidates.lists = lists;
         self.candidates.ref_pos = pos[..nf].to_vec();
         self.candidates.rebuilds += 1;
@@ -103,4 +128,108 @@ pub(super) struct Candidates {
     pub(super) sorted_at: Option<u64>,
     /// Cell searches so far.
     pub(super) rebuilds: u64,
+    /// Exact solid neighbours of the walls that have come within reach of the liquid.
+    pub(super) solid: StaticLists,
+}
+
+/// The exact (near, far) solid neighbours of wall particles, listed once per wall.
+#[derive(Debug, Default)]
+pub(super) struct StaticLists {
+    lists: NeighborLists,
+    /// Slot of each particle in `lists` ([`NO_ROW`]: not listed yet).
+    slot: Vec<u32>,
+    /// Fluid count the indices refer to: removing fluid shifts every solid index.
+    n_fluid: usize,
+}
+
+impl StaticLists {
+    /// List the walls of `walls` not listed yet (solids are static, so once is enough).
+    fn add(
+        &mut self,
+        walls: &[u32],
+        grid: &crate::neighbors::CellGrid,
+        pos: &[Vec3],
+        (solid_bins, n_fluid): (&Bins, usize),
+        radii2: (f64, f64),
+    ) {
+        if self.n_fluid != n_fluid || self.slot.len() != pos.len() {
+            *self = Self {
+                n_fluid,
+                slot: vec![NO_ROW; pos.len()],
+                ..Self::default()
+            };
+        }
+        let new: Vec<u32> = walls
+            .iter()
+            .copied()
+            .filter(|&w| self.slot[w as usize] == NO_ROW)
+            .collect();
+        if new.is_empty() {
+            return;
+        }
+        let base = self.lists.len() as u32;
+        for (k, &w) in new.iter().enumerate() {
+            self.slot[w as usize] = base + k as u32;
+        }
+        let lists = NeighborLists::build(grid, pos, &[solid_bins], new, radii2.0, radii2.1);
+        self.lists.append(lists);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every list (fluid and wall queries, near and all parts) holds exactly the particles a
+    /// brute-force scan finds, after the drop has moved and the candidates were rebuilt, and
+    /// again after fluid was removed (which shifts every solid index).
+    #[test]
+    fn lists_with_static_wall_parts_match_brute_force() {
+        let sc = crate::scenario::builtin::load("glass-coarse", &[]).expect("scenario");
+        let mut sim = Simulation::new(sc).expect("build");
+        for _ in 0..40 {
+            sim.step().expect("step");
+        }
+        assert!(
+            sim.candidates.rebuilds >= 2,
+            "{} searches",
+            sim.candidates.rebuilds
+        );
+        // The lists of a step are those of its start: filter them at the current positions.
+        sim.search_neighbours();
+        check_against_brute_force(&sim);
+        // Remove a few fluid particles as if they had left the domain.
+        let out: Vec<bool> = (0..sim.particles.n_fluid()).map(|i| i % 200 == 7).collect();
+        sim.particles.remove_fluid(&out);
+        let (nf, n) = (sim.particles.n_fluid(), sim.particles.len());
+        sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..n);
+        sim.search_neighbours();
+        check_against_brute_force(&sim);
+    }
+
+    fn check_against_brute_force(sim: &Simulation) {
+        let (near2, max2) = (sim.radii.near().powi(2), sim.radii.max().powi(2));
+        let pos = &sim.particles.pos;
+        let walls = (0..sim.nl.len())
+            .filter(|&s| sim.particles.kind[sim.nl.query[s] as usize] == Kind::Wall)
+            .count();
+        assert!(walls > 100, "only {walls} wall queries");
+        for s in 0..sim.nl.len() {
+            let i = sim.nl.query[s] as usize;
+            let d2 = |j: usize| (pos[j] - pos[i]).norm_squared();
+            let brute = |r2: f64| -> Vec<u32> {
+                (0..pos.len())
+                    .filter(|&j| j != i && d2(j) < r2)
+                    .map(|j| j as u32)
+                    .collect()
+            };
+            let sorted = |l: &[u32]| {
+                let mut v = l.to_vec();
+                v.sort_unstable();
+                v
+            };
+            assert_eq!(sorted(sim.nl.near(s)), brute(near2), "near list of {i}");
+            assert_eq!(sorted(sim.nl.all(s)), brute(max2), "list of {i}");
+        }
+    }
 }
