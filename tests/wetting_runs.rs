@@ -43,7 +43,7 @@ fn glass_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.6° against the Young 71.8°"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.6-51.0° (round-off of the neighbour order) against the Young 71.8°"]
 fn nylon_coarse_reaches_its_young_angle() {
     settles_near_young("nylon-coarse");
 }
