@@ -230,7 +230,9 @@ impl NeighborLists {
         (r_near2, r_max2): (f64, f64),
         known: impl Fn(u32) -> (&'a [u32], &'a [u32]) + Sync,
     ) -> Self {
-        let chunks = chunked_lists(slots, |s, near, far| {
+        // The filtered lists are shorter than the candidates, plus the known neighbours.
+        let per_query = self.pairs() / self.len().max(1) + 64;
+        let chunks = chunked_lists(slots, per_query, |s, near, far| {
             let i = self.query[s as usize];
             let p = pos[i as usize];
             let cand = self.all(s as usize);
@@ -280,7 +282,8 @@ impl NeighborLists {
         // Cells to scan on each side: enough for r_max, also when r_max exceeds the radius
         // the grid was made for (Verlet candidates with a skin).
         let reach = ((r_max2.sqrt() / grid.cell - 1e-9).ceil() as i64).max(1);
-        let chunks = chunked_lists(&query, |qi, out, far| {
+        // A sphere of 3.5 l0 (r_max + skin) holds ~180 lattice points; longer lists regrow.
+        let chunks = chunked_lists(&query, 192, |qi, out, far| {
             let p = pos[qi as usize];
             let c = grid.coords(&p);
             for dz in -reach..=reach {
@@ -331,9 +334,11 @@ impl NeighborLists {
 /// Per-chunk (lengths, near lengths, indices) of the lists of `queries`: `fill(q, near, far)`
 /// appends query q's near neighbours to `near` and its far ones to `far` (which starts
 /// empty); the far part is stored after the near part. Fixed chunks keep the lists
-/// independent of the thread count.
+/// independent of the thread count. `per_query`: the expected list length, to reserve the
+/// chunk's buffers once (growing them copied the lists ~2 times over).
 fn chunked_lists(
     queries: &[u32],
+    per_query: usize,
     fill: impl Fn(u32, &mut Vec<u32>, &mut Vec<u32>) + Sync,
 ) -> Vec<(Vec<u32>, Vec<u32>, Vec<u32>)> {
     queries
@@ -341,8 +346,8 @@ fn chunked_lists(
         .map(|qs| {
             let mut lens = Vec::with_capacity(qs.len());
             let mut nears = Vec::with_capacity(qs.len());
-            let mut out = Vec::with_capacity(qs.len() * 64);
-            let mut far = Vec::with_capacity(128);
+            let mut out = Vec::with_capacity(qs.len() * per_query + 256);
+            let mut far = Vec::with_capacity(per_query + 256);
             for &q in qs {
                 let begin = out.len();
                 far.clear();

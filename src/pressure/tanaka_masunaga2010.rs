@@ -59,9 +59,13 @@ pub fn assemble<'a>(
         .par_chunks(CHUNK)
         .enumerate()
         .map(|(ci, chunk)| {
+            // At most one entry per neighbour and the diagonal: no regrowth while filling.
+            let bound: usize = (0..chunk.len())
+                .map(|k| nbrs(ci * CHUNK + k).len() + 1)
+                .sum();
             let mut lens = Vec::with_capacity(chunk.len());
-            let mut cols = Vec::with_capacity(chunk.len() * 64);
-            let mut vals = Vec::with_capacity(chunk.len() * 64);
+            let mut cols = Vec::with_capacity(bound);
+            let mut vals = Vec::with_capacity(bound);
             let mut rhs = Vec::with_capacity(chunk.len());
             for (k, row) in chunk.iter().enumerate() {
                 let r = ci * CHUNK + k;
@@ -94,9 +98,11 @@ pub fn assemble<'a>(
             (lens, cols, vals, rhs)
         })
         .collect();
+    let nnz = parts.iter().map(|p| p.1.len()).sum();
     let mut a = Csr {
         row_ptr: Vec::with_capacity(rows.len() + 1),
-        ..Default::default()
+        col: Vec::with_capacity(nnz),
+        val: Vec::with_capacity(nnz),
     };
     a.row_ptr.push(0);
     let mut b = Vec::with_capacity(rows.len());
