@@ -32,6 +32,15 @@ impl Repulsion {
         if rij == 0.0 {
             return 0.0;
         }
-        rij * (weight(r, self.re) / self.w_l0).powi(self.power)
+        let f = weight(r, self.re) / self.w_l0;
+        // powi with a run-time exponent is a library call; n = 4 (the default) is two
+        // squarings, the same product powi forms.
+        let fn_ = if self.power == 4 {
+            let f2 = f * f;
+            f2 * f2
+        } else {
+            f.powi(self.power)
+        };
+        rij * fn_
     }
 }
