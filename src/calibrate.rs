@@ -20,7 +20,7 @@ pub const RELAXED_FACTOR: f64 = 1.79;
 
 /// What a free drop shows: the mean pressure of the liquid within 5 l0 of its centre, the
 /// Laplace pressure 2γ_l/R of its volume-equivalent radius, and the shape of its surface.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct FreeDrop {
     /// Liquid particles.
     pub particles: usize,
@@ -37,6 +37,65 @@ pub struct FreeDrop {
     /// Spurious currents at the end: root-mean-square and largest liquid speed [m/s]
     /// (a drop at rest has none; METHOD §12.7 test 2 expects the drop to stay still).
     pub speed_rms_max: (f64, f64),
+    /// The drop every `every` steps (empty when not asked for).
+    pub series: Vec<Sample>,
+}
+
+/// The free drop at one step: how far from rest and from round it is.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample {
+    /// Steps done.
+    pub step: u64,
+    /// Root-mean-square and largest liquid speed [m/s].
+    pub speed_rms_max: (f64, f64),
+    /// Kinetic energy over the surface energy γ_l 4πR² of the volume-equivalent sphere
+    /// (0 without surface tension).
+    pub kinetic_over_surface: f64,
+    /// Standard deviation / mean of the surface particles' distances from the centre.
+    pub radius_spread: f64,
+    /// Largest / smallest eigenvalue of the liquid's inertia tensor about its centre (1 for
+    /// a sphere; a drop oscillating in its l = 2 mode moves away from 1).
+    pub anisotropy: f64,
+}
+
+/// Surface radii (spread, smallest, largest [m]) and inertia anisotropy of the drop now.
+fn shape(sim: &Simulation, l0: f64) -> (f64, f64, f64, f64) {
+    let nf = sim.particles.n_fluid();
+    let pos = &sim.particles.pos[..nf];
+    let c = pos.iter().sum::<Vec3>() / nf as f64;
+    // The drop's own surface: satellites that left the main body are not its shape.
+    let body = crate::measure::main_body(pos, 1.5 * l0);
+    // The wetting model's surface particles; without a model (`wetting.model = "none"`),
+    // the pressure's free-surface particles.
+    let on_surface = |i: usize| match sim.surface.class.get(i) {
+        Some(k) => k.is_surface(),
+        None => sim.free_surface.get(i).copied().unwrap_or(false),
+    };
+    let radii: Vec<f64> = body
+        .iter()
+        .filter(|&&i| on_surface(i))
+        .map(|&i| (pos[i] - c).norm())
+        .collect();
+    let m = radii.len().max(1) as f64;
+    let mean = radii.iter().sum::<f64>() / m;
+    let sd = (radii.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / m).sqrt();
+    let (lo, hi) = radii
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
+    let inertia = pos.iter().fold(nalgebra::Matrix3::zeros(), |m, p| {
+        let d = (p - c) / l0;
+        m + d * d.transpose()
+    });
+    let ev = inertia.symmetric_eigenvalues();
+    (sd / mean, lo, hi, ev.max() / ev.min())
+}
+
+/// Root-mean-square and largest liquid speed [m/s].
+fn speeds(sim: &Simulation) -> (f64, f64) {
+    let nf = sim.particles.n_fluid();
+    let v = &sim.particles.vel[..nf];
+    let rms = (v.iter().map(|u| u.norm_squared()).sum::<f64>() / nf.max(1) as f64).sqrt();
+    (rms, v.iter().fold(0.0, |a: f64, u| a.max(u.norm())))
 }
 
 impl FreeDrop {
@@ -68,10 +127,12 @@ pub fn reference_scenario(
 }
 
 /// Run a free drop for its scenario's steps and average the core pressure from step
-/// `average_from` on; `progress` shows a bar on stderr.
+/// `average_from` on; with `every` > 0 keep a [`Sample`] every that many steps; `progress`
+/// shows a bar on stderr.
 pub fn free_drop(
     sc: Scenario,
     average_from: u64,
+    every: u64,
     progress: bool,
 ) -> Result<FreeDrop, FreeDropError> {
     let gamma = sc
@@ -94,9 +155,26 @@ pub fn free_drop(
         indicatif::ProgressBar::hidden()
     };
     let (mut sum, mut count) = (0.0, 0usize);
+    let surface_energy = gamma * 4.0 * std::f64::consts::PI * r_eq * r_eq;
+    let mut series = Vec::new();
     for step in 0..steps {
         sim.step().map_err(FreeDropError::Sim)?;
         bar.inc(1);
+        if every > 0 && (step + 1) % every == 0 {
+            let (radius_spread, _, _, anisotropy) = shape(&sim, l0);
+            let ke = sim.kinetic_energy();
+            series.push(Sample {
+                step: step + 1,
+                speed_rms_max: speeds(&sim),
+                kinetic_over_surface: if gamma > 0.0 {
+                    ke / surface_energy
+                } else {
+                    0.0
+                },
+                radius_spread,
+                anisotropy,
+            });
+        }
         if step >= average_from {
             let c = centre(&sim);
             for i in 0..sim.particles.n_fluid() {
@@ -108,37 +186,16 @@ pub fn free_drop(
         }
     }
     bar.finish_and_clear();
-    let c = centre(&sim);
-    let nf = sim.particles.n_fluid();
-    // The drop's own surface: satellites that left the main body are not its shape.
-    let body = crate::measure::main_body(&sim.particles.pos[..nf], 1.5 * l0);
-    // The wetting model's surface particles; without a model (`wetting.model = "none"`),
-    // the pressure's free-surface particles.
-    let on_surface = |i: usize| match sim.surface.class.get(i) {
-        Some(k) => k.is_surface(),
-        None => sim.free_surface.get(i).copied().unwrap_or(false),
-    };
-    let radii: Vec<f64> = body
-        .iter()
-        .filter(|&&i| on_surface(i))
-        .map(|&i| (sim.particles.pos[i] - c).norm())
-        .collect();
-    let m = radii.len().max(1) as f64;
-    let mean = radii.iter().sum::<f64>() / m;
-    let sd = (radii.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / m).sqrt();
-    let (lo, hi) = radii
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), &r| (a.min(r), b.max(r)));
-    let speeds: Vec<f64> = sim.particles.vel[..nf].iter().map(|v| v.norm()).collect();
-    let rms = (speeds.iter().map(|s| s * s).sum::<f64>() / nf.max(1) as f64).sqrt();
+    let (radius_spread, lo, hi, _) = shape(&sim, l0);
     Ok(FreeDrop {
-        speed_rms_max: (rms, speeds.iter().fold(0.0, |a: f64, &s| a.max(s))),
+        speed_rms_max: speeds(&sim),
         particles: n,
         core_pressure: sum / count.max(1) as f64,
         laplace: 2.0 * gamma / r_eq,
-        radius_spread: sd / mean,
+        radius_spread,
         radius_range_l0: (lo / l0, hi / l0),
         relaxed_factor,
+        series,
     })
 }
 

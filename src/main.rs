@@ -91,6 +91,10 @@ enum Command {
         /// Average the core pressure from this step on.
         #[arg(long, default_value_t = 500)]
         average_from: u64,
+        /// Also print the drop every N steps: speeds, kinetic / surface energy, radius
+        /// spread and inertia anisotropy (how the spurious currents grow).
+        #[arg(long, value_name = "N")]
+        every: Option<u64>,
         /// Override a scenario value, e.g. --set wetting.calibration_relaxed=1 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
@@ -158,6 +162,7 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             radius,
             steps,
             average_from,
+            every,
             set,
         } => {
             if !(2.0..=30.0).contains(&radius) {
@@ -167,7 +172,24 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 anyhow::bail!("--average-from ({average_from}) must be below --steps ({steps})");
             }
             let sc = nureru::calibrate::reference_scenario(radius, steps, &set)?;
-            let d = nureru::calibrate::free_drop(sc, average_from, true)?;
+            if every == Some(0) {
+                anyhow::bail!("--every must be at least 1 step");
+            }
+            let d = nureru::calibrate::free_drop(sc, average_from, every.unwrap_or(0), true)?;
+            if !d.series.is_empty() {
+                println!("   step  rms [m/s]  max [m/s]  KE/(γA)  spread [%]  anisotropy");
+                for s in &d.series {
+                    println!(
+                        "{:7}  {:9.4}  {:9.4}  {:7.4}  {:10.2}  {:10.3}",
+                        s.step,
+                        s.speed_rms_max.0,
+                        s.speed_rms_max.1,
+                        s.kinetic_over_surface,
+                        100.0 * s.radius_spread,
+                        s.anisotropy
+                    );
+                }
+            }
             // Without surface tension (`wetting.model = "none"`) there is no Laplace
             // pressure to compare with: say so instead of printing NaN.
             let (ratio, suggested) = if d.laplace > 0.0 {

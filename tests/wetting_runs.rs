@@ -72,7 +72,7 @@ fn a_150_degree_solid_gives_a_high_angle() {
 #[test]
 fn free_drop_shows_the_laplace_pressure() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
-    let d = free_drop(sc, 500, false).expect("stable");
+    let d = free_drop(sc, 500, 0, false).expect("stable");
     println!(
         "core pressure {:.1} Pa vs 2γ/R = {:.1} Pa; surface radius {:.2}..{:.2} l0 (spread {:.2} %); \
          speed {:.3} m/s rms, {:.3} m/s max",
@@ -99,7 +99,7 @@ fn free_drop_shows_the_laplace_pressure() {
 fn free_drop_without_forces_stays_at_rest() {
     let set = ["wetting.model=\"none\"".to_string()];
     let sc = reference_scenario(10.0, 200, &set).unwrap();
-    let d = free_drop(sc, 100, false).expect("stable");
+    let d = free_drop(sc, 100, 50, false).expect("stable");
     assert!(
         d.speed_rms_max.1 < 1e-12,
         "speed {:e} m/s",
@@ -112,6 +112,26 @@ fn free_drop_without_forces_stays_at_rest() {
     );
     let (lo, hi) = d.radius_range_l0;
     assert!(lo > 8.5 && hi < 10.0, "surface radius {lo:.2}..{hi:.2} l0");
+    // The series (`nureru calibrate --every 50`): at rest and, by the cubic symmetry of the
+    // lattice sphere, with an isotropic inertia tensor at every sample; the last sample is
+    // the final state.
+    let steps: Vec<u64> = d.series.iter().map(|s| s.step).collect();
+    assert_eq!(steps, [50, 100, 150, 200]);
+    for s in &d.series {
+        assert!(
+            s.speed_rms_max.1 < 1e-12,
+            "step {}: {:e} m/s",
+            s.step,
+            s.speed_rms_max.1
+        );
+        assert!(
+            (s.anisotropy - 1.0).abs() < 1e-9,
+            "step {}: {}",
+            s.step,
+            s.anisotropy
+        );
+    }
+    assert_eq!(d.series[3].radius_spread, d.radius_spread);
 }
 
 /// METHOD §12.7 test 2, second half: the free drop stays round (surface radius spread ≤ 5 %).
@@ -119,7 +139,7 @@ fn free_drop_without_forces_stays_at_rest() {
 #[ignore = "known gap (issue 3 note): spurious currents (0.15-0.2 m/s rms) deform the free drop: spread 2.9 % at step 1, 6.6-7.8 % at 2000 depending on round-off (0.21-0.22 m/s rms), 10 % at 3000; about the same without calibration (6.2 %), so not a matter of the force scale"]
 fn free_drop_stays_round() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
-    let d = free_drop(sc, 500, false).expect("stable");
+    let d = free_drop(sc, 500, 0, false).expect("stable");
     assert!(
         d.radius_spread <= 0.05,
         "radius spread {:.2} %",
