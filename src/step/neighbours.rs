@@ -33,11 +33,16 @@ impl Simulation {
         let (cand, pos) = (&self.candidates.lists, &self.particles.pos);
         let fluid: Vec<u32> = (0..nf as u32).collect();
         let mut nl = cand.filtered(&fluid, pos, near2, max2);
-        // Walls within reach of fluid get PPE rows and lists; all others stay P = 0.
-        let reach = walls_in_lists(&nl, nf, &self.particles.kind);
-        let walls: Vec<u32> = (nf..cand.len())
-            .filter(|&s| reach[cand.query[s] as usize])
-            .map(|s| s as u32)
+        // Walls within reach of fluid get PPE rows and lists; all others stay P = 0. A wall's
+        // candidates are liquid only, so it is within reach iff one of them is within r_max
+        // (the same squared distance the fluid's filter compares, so the same walls).
+        let walls: Vec<u32> = (nf as u32..cand.len() as u32)
+            .into_par_iter()
+            .filter(|&s| {
+                let w = pos[cand.query[s as usize] as usize];
+                let near = |j: &u32| (pos[*j as usize] - w).norm_squared() < max2;
+                cand.all(s as usize).iter().any(near)
+            })
             .collect();
         let solid = &self.candidates.solid;
         let known = |i: u32| {
