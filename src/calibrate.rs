@@ -58,11 +58,17 @@ pub struct Sample {
     pub anisotropy: f64,
 }
 
+/// Centre of mass of the liquid.
+fn centre(sim: &Simulation) -> Vec3 {
+    let n = sim.particles.n_fluid();
+    sim.particles.pos[..n].iter().sum::<Vec3>() / n as f64
+}
+
 /// Surface radii (spread, smallest, largest [m]) and inertia anisotropy of the drop now.
 fn shape(sim: &Simulation, l0: f64) -> (f64, f64, f64, f64) {
     let nf = sim.particles.n_fluid();
     let pos = &sim.particles.pos[..nf];
-    let c = pos.iter().sum::<Vec3>() / nf as f64;
+    let c = centre(sim);
     // The drop's own surface: satellites that left the main body are not its shape.
     let body = crate::measure::main_body(pos, 1.5 * l0);
     // The wetting model's surface particles; without a model (`wetting.model = "none"`),
@@ -95,7 +101,7 @@ fn speeds(sim: &Simulation) -> (f64, f64) {
     let nf = sim.particles.n_fluid();
     let v = &sim.particles.vel[..nf];
     let rms = (v.iter().map(|u| u.norm_squared()).sum::<f64>() / nf.max(1) as f64).sqrt();
-    (rms, v.iter().fold(0.0, |a: f64, u| a.max(u.norm())))
+    (rms, sim.max_speed())
 }
 
 impl FreeDrop {
@@ -145,10 +151,6 @@ pub fn free_drop(
         Simulation::new(sc).map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?;
     let (l0, n) = (sim.radii.l0, sim.particles.n_fluid());
     let r_eq = (3.0 * n as f64 / (4.0 * std::f64::consts::PI)).cbrt() * l0;
-    let centre = |sim: &Simulation| -> Vec3 {
-        let n = sim.particles.n_fluid();
-        sim.particles.pos[..n].iter().sum::<Vec3>() / n as f64
-    };
     let bar = if progress {
         indicatif::ProgressBar::new(steps)
     } else {

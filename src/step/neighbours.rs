@@ -203,11 +203,14 @@ mod tests {
         // The lists of a step are those of its start: filter them at the current positions.
         sim.search_neighbours();
         check_against_brute_force(&sim);
-        // Remove a few fluid particles as if they had left the domain.
-        let out: Vec<bool> = (0..sim.particles.n_fluid()).map(|i| i % 200 == 7).collect();
-        sim.particles.remove_fluid(&out);
-        let (nf, n) = (sim.particles.n_fluid(), sim.particles.len());
-        sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..n);
+        // A few fluid particles leave the domain and are removed, as in a step.
+        let nf = sim.particles.n_fluid();
+        let outside = sim.domain.1 + Vec3::repeat(1.0);
+        let leaving: Vec<usize> = (7..nf).step_by(200).collect();
+        for &i in &leaving {
+            sim.particles.pos[i] = outside;
+        }
+        assert_eq!(sim.remove_escaped(), leaving.len());
         sim.search_neighbours();
         check_against_brute_force(&sim);
     }
