@@ -141,6 +141,35 @@ fn plot_run_writes_the_present_columns_at_900x600() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// With a `surface_work_j` column the run gets an energy-budget plot: kinetic energy,
+/// cumulative work, and the bound of `summary.json` as a third (dashed) series.
+#[test]
+fn energy_budget_plot_has_energy_work_and_bound() {
+    let dir = tmp_dir("energy");
+    let mut csv = String::from("step,time_s,kinetic_energy_j,surface_work_j\n");
+    for i in 0..=40 {
+        let t = i as f64 * 1e-3;
+        csv += &format!(
+            "{i},{t},{},{}\n",
+            1e-8 * (1.0 + (i % 5) as f64),
+            2e-8 * i as f64
+        );
+    }
+    std::fs::write(dir.join("series.csv"), csv).unwrap();
+    let summary = r#"{"energy_budget": {"release_bound_j": 3.0e-7}}"#;
+    std::fs::write(dir.join("summary.json"), summary).unwrap();
+    let written = plot_run(&dir).unwrap();
+    let energy = written
+        .iter()
+        .find(|p| p.ends_with("energy_budget.png"))
+        .expect("energy-budget plot");
+    let img = Img::read(energy);
+    for (k, what) in ["kinetic energy", "work", "bound"].iter().enumerate() {
+        assert!(img.count_colour(PALETTE[k]) > 300, "{what} line missing");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 fn titled(title: Option<&str>, path: &Path) {
     let plot = LinePlot {
         title: title.map(str::to_string),

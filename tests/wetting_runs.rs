@@ -2,7 +2,7 @@
 //! free drop and the equilibrium contact angles of the `natsume` model.
 
 use nureru::calibrate::{free_drop, reference_scenario};
-use nureru::run::{self, RunOptions};
+use nureru::run::{self, RunOptions, summary::Summary};
 use nureru::scenario::{Scenario, builtin};
 
 fn temp_dir(tag: &str) -> std::path::PathBuf {
@@ -11,8 +11,9 @@ fn temp_dir(tag: &str) -> std::path::PathBuf {
     d
 }
 
-/// Equilibrium θ/2 angle of a scenario run to its equilibrium stop.
-fn equilibrium_angle(sc: Scenario, tag: &str) -> (f64, f64) {
+/// Equilibrium θ/2 angle of a scenario run to its equilibrium stop, its Young angle and the
+/// run's summary.
+fn equilibrium_angle(sc: Scenario, tag: &str) -> (f64, f64, Summary) {
     let young = sc
         .resolve_wetting()
         .unwrap()
@@ -23,35 +24,50 @@ fn equilibrium_angle(sc: Scenario, tag: &str) -> (f64, f64) {
     let out = run::run(sc, &opts).expect("run starts");
     assert!(out.ok(), "{tag}: {:?}", out.summary.message);
     let _ = std::fs::remove_dir_all(&out.dir);
-    (out.summary.measurements["contact_angle_half_deg"], young)
+    let theta = out.summary.measurements["contact_angle_half_deg"];
+    (theta, young, out.summary)
 }
 
 /// The built-in coarse scenario `name` settles within ±8° of its Young angle.
-fn settles_near_young(name: &str) {
+fn settles_near_young(name: &str) -> Summary {
     let sc = builtin::load(name, &[]).expect("built-in scenario");
-    let (theta, young) = equilibrium_angle(sc, name);
+    let (theta, young, summary) = equilibrium_angle(sc, name);
     println!("{name}: θ/2 = {theta:.1}°, Young {young:.1}°");
     assert!(
         (theta - young).abs() <= 8.0,
         "θ = {theta:.1}°, Young {young:.1}°"
     );
+    summary
 }
 
+/// Glass: the angle, and the energy budget of the drop (run::energy): viscosity only
+/// removes energy, so the drop never holds more kinetic energy than its surfaces and gravity
+/// can release going from the hemisphere to the Young cap (measured 0.44×).
 #[test]
 fn glass_coarse_reaches_its_young_angle() {
-    settles_near_young("glass-coarse");
+    let s = settles_near_young("glass-coarse");
+    let e = s.energy_budget.expect("a drop on a plate has a budget");
+    println!("glass-coarse: {e:?}");
+    assert!(
+        e.kinetic_peak_ratio <= 1.0,
+        "peak kinetic energy {:.3e} J at t = {:.2e} s is {:.2}× the {:.3e} J the drop can release",
+        e.kinetic_peak_j,
+        e.kinetic_peak_time_s,
+        e.kinetic_peak_ratio,
+        e.release_bound_j
+    );
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.6-51.0° (round-off of the neighbour order) against the Young 71.8°"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at 49.6-51.0° (round-off of the neighbour order) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
 fn nylon_coarse_reaches_its_young_angle() {
-    settles_near_young("nylon-coarse");
+    let _ = settles_near_young("nylon-coarse");
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 7.2 ms (run stops: drop lost >50 % of its particles)"]
+#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 7.2 ms (run stops: drop lost >50 % of its particles); its peak kinetic energy is 26× what the drop can release (run::energy)"]
 fn paraffin_coarse_reaches_its_young_angle() {
-    settles_near_young("paraffin-coarse");
+    let _ = settles_near_young("paraffin-coarse");
 }
 
 #[test]
@@ -62,7 +78,7 @@ fn a_150_degree_solid_gives_a_high_angle() {
         .expect("built-in scenario")
         .replace("solid = \"adjusted-paraffin\"", "young_angle_deg = 150.0");
     let sc = Scenario::from_toml(&text, "p150.toml").unwrap();
-    let (theta, young) = equilibrium_angle(sc, "p150");
+    let (theta, young, _) = equilibrium_angle(sc, "p150");
     println!("150°: θ/2 = {theta:.1}°");
     assert!(theta > 135.0 && young > 149.9, "θ = {theta:.1}°");
 }

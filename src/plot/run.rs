@@ -18,8 +18,8 @@ const ANGLE_COLUMNS: [(&str, &str); 3] = [
 ///
 /// `step` and `time_s` are required; every other column is optional and plotted when it has
 /// at least one finite value: contact angles (with the Young angle of `summary.json` as a
-/// dashed line, when present), kinetic energy (log y when it spans over two decades), maximum
-/// speed, PPE iterations and wall time per step.
+/// dashed line, when present), kinetic energy (log y when it spans over two decades), the
+/// energy budget of a drop on a plate, maximum speed, PPE iterations and wall time per step.
 pub fn plot_run(run_dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
     check_run_dir(run_dir)?;
     let csv = run_dir.join("series.csv");
@@ -67,6 +67,29 @@ pub fn plot_run(run_dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
         plot.log_y = wants_log(&p);
         plot.series = vec![Series::line("kinetic energy", p)];
         emit("kinetic_energy.png", plot)?;
+    }
+    // The energy budget (run::energy): kinetic energy and the surface force's cumulative
+    // work against the most the drop can release.
+    if let (Some(ke), Some(work)) = (
+        table.pairs(&t, "kinetic_energy_j"),
+        table.pairs(&t, "surface_work_j"),
+    ) {
+        let mut plot = base("Energy budget", "energy [J]");
+        let all: Vec<(f64, f64)> = ke.iter().chain(&work).copied().collect();
+        plot.log_y = wants_log(&all);
+        plot.series = vec![
+            Series::line("kinetic energy", ke),
+            Series::line("surface-force work (cumulative)", work),
+        ];
+        if let Some(b) = summary_number(run_dir, &["energy_budget", "release_bound_j"]) {
+            let (t0, t1) = finite_extent(&t).unwrap_or((0.0, 1.0));
+            plot.series.push(Series {
+                name: format!("energy the drop can release ({b:.2e} J)"),
+                points: vec![(t0, b), (t1, b)],
+                kind: SeriesKind::Dashed,
+            });
+        }
+        emit("energy_budget.png", plot)?;
     }
     if let Some(p) = table.pairs(&t, "max_speed_m_s") {
         let mut plot = base("Maximum particle speed", "max speed [m/s]");
@@ -149,9 +172,14 @@ pub fn sweep_plot(points: &[SweepPoint], path: &Path) -> Result<(), PlotError> {
 
 /// The Young angle from `summary.json`, if the file and key exist.
 fn young_angle(run_dir: &Path) -> Option<f64> {
+    summary_number(run_dir, &["young_angle_deg"])
+}
+
+/// A finite number of `summary.json` at a path of keys, if the file and keys exist.
+fn summary_number(run_dir: &Path, keys: &[&str]) -> Option<f64> {
     let text = std::fs::read_to_string(run_dir.join("summary.json")).ok()?;
     let v: serde_json::Value = serde_json::from_str(&text).ok()?;
-    v.get("young_angle_deg")?.as_f64().filter(|a| a.is_finite())
+    crate::report::text::num(&v, keys)
 }
 
 fn finite_extent(v: &[f64]) -> Option<(f64, f64)> {

@@ -3,7 +3,7 @@
 //! pictures and the scenario; and the plain-text end-of-run summary ([`human_summary`]).
 
 mod html;
-mod text;
+pub(crate) mod text;
 
 pub use html::escape;
 pub use text::human_summary;
@@ -346,9 +346,10 @@ fn pngs(dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     Ok(out)
 }
 
-const PLOT_ORDER: [&str; 5] = [
+const PLOT_ORDER: [&str; 6] = [
     "contact_angle",
     "kinetic_energy",
+    "energy_budget",
     "max_speed",
     "ppe_iterations",
     "ms_per_step",

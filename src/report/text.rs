@@ -111,6 +111,9 @@ pub fn human_summary(summary_json: &Value, run_dir: &Path) -> String {
         (true, Some(y)) => line("contact angle", format!("not measured  ({y})")),
         (true, None) => {}
     }
+    if let Some(e) = energy_line(v) {
+        line("energy", e);
+    }
     let d = run_dir;
     line(
         "frames",
@@ -124,6 +127,29 @@ pub fn human_summary(summary_json: &Value, run_dir: &Path) -> String {
     line("summary", d.join("summary.json").display().to_string());
     line("report", format!("nureru report {}", shell_path(d)));
     out
+}
+
+/// The energy budget in one line: the peak kinetic energy against the most the drop can
+/// release, and what exceeding it means.
+fn energy_line(v: &Value) -> Option<String> {
+    let e = |k: &str| num(v, &["energy_budget", k]);
+    let (peak, bound, ratio) = (
+        e("kinetic_peak_j")?,
+        e("release_bound_j")?,
+        e("kinetic_peak_ratio")?,
+    );
+    let verdict = if ratio > 1.0 {
+        "above it: forces did work that no surface energy paid for"
+    } else {
+        "within it"
+    };
+    let mut line = format!(
+        "peak kinetic {peak:.2e} J = {ratio:.2}× the {bound:.2e} J the drop can release; {verdict}"
+    );
+    if let Some(w) = e("surface_work_ratio") {
+        line += &format!("; surface-force work {w:.2}×");
+    }
+    Some(line)
 }
 
 #[cfg(test)]
@@ -174,6 +200,26 @@ mod tests {
             "  report         nureru report /tmp/runs/drop"
         );
         assert_eq!(lines.len(), 8);
+    }
+
+    #[test]
+    fn energy_line_says_whether_the_peak_is_within_the_bound() {
+        let mut v = sample();
+        v["energy_budget"] = serde_json::json!({
+            "kinetic_peak_j": 1.06e-6, "release_bound_j": 5.2e-8, "kinetic_peak_ratio": 20.4,
+            "surface_work_ratio": 67.0
+        });
+        let s = human_summary(&v, Path::new("r"));
+        assert!(
+            s.contains("  energy         peak kinetic 1.06e-6 J = 20.40× the 5.20e-8 J the drop can release; above it"),
+            "{s}"
+        );
+        assert!(s.contains("; surface-force work 67.00×\n"), "{s}");
+        v["energy_budget"]["kinetic_peak_ratio"] = serde_json::json!(0.53);
+        assert!(
+            human_summary(&v, Path::new("r"))
+                .contains("0.53× the 5.20e-8 J the drop can release; within it")
+        );
     }
 
     #[test]

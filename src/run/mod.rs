@@ -1,6 +1,7 @@
 //! Running a scenario to the end with its outputs: frames (VTU + PVD), series.csv and
 //! summary.json, progress, Ctrl-C and divergence handling.
 
+pub mod energy;
 pub mod equilibrium;
 pub mod progress;
 pub mod summary;
@@ -169,8 +170,10 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         for c in ANGLE_KEYS {
             columns.push(c.into());
         }
+        columns.push("surface_work_j".into());
     }
     let wall_top = wall_top_z(&sim);
+    let mut budget = energy_budget(&sim, wall_top);
     let mut monitor = equilibrium::Monitor::default();
     let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
 
@@ -203,6 +206,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let mut status = "completed";
     let mut searches = 0u64;
     let mut message = None;
+    let mut work = 0.0;
     while sim.steps < total {
         if INTERRUPTED.load(Ordering::SeqCst) {
             status = "interrupted";
@@ -213,6 +217,10 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         match sim.step() {
             Ok(st) => {
                 step_ms.push(t.elapsed().as_secs_f64() * 1e3);
+                work += st.surface_work_j.0 + st.surface_work_j.1;
+                if let Some(b) = budget.as_mut() {
+                    b.record(sim.time, sim.kinetic_energy(), st.surface_work_j);
+                }
                 iters.push(st.ppe_iterations as f64);
                 rows_sum += st.ppe_rows as f64;
                 searches += u64::from(st.neighbour_rebuild);
@@ -273,6 +281,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 let a = drop_angles(&sim, wall_top);
                 monitor.push(sim.time, sim.kinetic_energy(), a);
                 row.extend([a.half, a.fit, a.volume].map(|v| v.unwrap_or(f64::NAN)));
+                row.push(work);
             }
             series.row(&row).map_err(write_err(&series_path))?;
             if sc.measure.equilibrium && monitor.settled(&sc.measure, sim.time) {
@@ -349,8 +358,34 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     {
         summary.measurements.insert("young_angle_deg".into(), y);
     }
+    summary.energy_budget = budget;
     summary.write(&dir.join("summary.json"))?;
     Ok(RunOutcome { dir, summary })
+}
+
+/// The energy budget of a drop on a plate ([`energy`]), None unless the run measures a
+/// contact angle and the drop has an equilibrium angle: the Young angle of its solid, or
+/// the angle the `kondo` model prescribes.
+fn energy_budget(sim: &Simulation, wall_top: Option<f64>) -> Option<energy::EnergyBudget> {
+    let sc = &sim.scenario;
+    let w = sc.resolve_wetting().ok().flatten()?;
+    let eq = if sc.wetting.model == "kondo" {
+        w.kondo_angle_deg
+    } else {
+        w.young_angle_deg
+    }?;
+    let theta0 = drop_angles(sim, wall_top).volume?;
+    let (nf, l0) = (sim.particles.n_fluid(), sim.radii.l0);
+    let v = nf as f64 * l0.powi(3);
+    let z_cm = sim.particles.pos[..nf].iter().map(|p| p.z).sum::<f64>() / nf as f64;
+    // The wall surface is half a spacing above the top wall layer's centres (METHOD §10.1).
+    let height = z_cm - (wall_top? + 0.5 * l0);
+    energy::EnergyBudget::new(
+        w.gamma_l,
+        (v, sim.liquid.density * v, height),
+        (theta0.to_radians(), eq.to_radians()),
+        sc.numerics.gravity,
+    )
 }
 
 /// series.csv / summary.json keys of the three contact angles.

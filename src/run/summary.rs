@@ -91,6 +91,9 @@ pub struct Summary {
     pub stability: Vec<crate::stability::Limit>,
     /// Final diagnostics (kinetic energy, max speed, ...).
     pub final_state: BTreeMap<String, f64>,
+    /// A drop on a plate: its peak kinetic energy against the energy it can release.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy_budget: Option<super::energy::EnergyBudget>,
     /// Scenario measurements at the end (e.g. `surge_front_m`).
     #[serde(flatten)]
     pub measurements: BTreeMap<String, f64>,

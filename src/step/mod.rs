@@ -5,6 +5,7 @@
 use crate::free_surface::DirichletTest;
 use crate::geometry;
 use crate::kernel::{Radii, weight};
+use crate::models::surface_tension::classify::WetClass;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
 use crate::operators::collision::Collision;
@@ -174,6 +175,7 @@ impl Simulation {
         let ts = Instant::now();
         self.surface_accelerations();
         st.surface_ms = ms(ts);
+        st.surface_work_j = self.surface_work(dt);
         self.predict(dt);
         let n_star = self.number_density_now();
         let dirichlet = self.dirichlet_flags(&n_star);
@@ -269,6 +271,25 @@ impl Simulation {
         }
         report.accel = acc;
         self.surface = report;
+    }
+
+    /// The work of the surface force in the coming predictor (see
+    /// [`StepStats::surface_work_j`]); pinned particles get no force.
+    fn surface_work(&self, dt: f64) -> (f64, f64) {
+        let m = self.liquid.density * self.radii.l0.powi(3);
+        let (s, vel) = (&self.surface, &self.particles.vel);
+        let mut work = (0.0, 0.0);
+        for (i, a) in s.accel.iter().enumerate() {
+            if s.pinned.get(i).copied().unwrap_or(false) {
+                continue;
+            }
+            let w = m * a.dot(&vel[i]) * dt;
+            match s.class.get(i) {
+                Some(WetClass::Target) => work.0 += w,
+                _ => work.1 += w,
+            }
+        }
+        work
     }
 
     /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`; pinned

@@ -49,6 +49,11 @@ pub struct StepStats {
     pub removed: usize,
     /// Whether the neighbour lists needed a cell search this step (Verlet skin exceeded).
     pub neighbour_rebuild: bool,
+    /// Work [J] of the surface force over the step on (wetting targets, every other liquid
+    /// particle): its power on the flow, m a·u dt at the velocity of the step's start (which
+    /// the projection made divergence-free). Not the kinetic energy the predictor alone
+    /// adds: most of a surface force is a gradient that the projection removes again.
+    pub surface_work_j: (f64, f64),
 }
 
 impl StepStats {
