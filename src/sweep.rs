@@ -63,6 +63,9 @@ pub struct Case {
     pub wall_s: f64,
     /// Run status.
     pub status: String,
+    /// Peak kinetic energy and the surface force's work, each over the energy the drop can
+    /// release ([`crate::run::energy`]; NaN without a budget).
+    pub energy_ratios: (f64, f64),
 }
 
 impl Case {
@@ -177,6 +180,13 @@ fn run_case(dir: &Path, model: &str, theta: f64, l0: f64, end: f64) -> Result<Ca
         steps: out.summary.steps,
         wall_s: out.summary.wall_time_s,
         status: out.summary.status.clone(),
+        energy_ratios: out
+            .summary
+            .energy_budget
+            .as_ref()
+            .map_or((f64::NAN, f64::NAN), |e| {
+                (e.kinetic_peak_ratio, e.surface_work_ratio)
+            }),
     })
 }
 
@@ -244,12 +254,12 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
 /// The Markdown table of `sweep.md`.
 pub fn markdown(cases: &[Case]) -> String {
     let mut s = String::from(
-        "| model | θ Young [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status |\n|---|---|---|---|---|---|---|---|\n",
+        "| model | θ Young [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status | peak KE / releasable | surface work / releasable |\n|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for c in cases {
         let _ = writeln!(
             s,
-            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:+.1} % | {} | {} |",
+            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:+.1} % | {} | {} | {:.2} | {:.1} |",
             c.model,
             c.young,
             c.half,
@@ -257,9 +267,14 @@ pub fn markdown(cases: &[Case]) -> String {
             c.volume,
             100.0 * c.rel_error_half(),
             c.steps,
-            c.status
+            c.status,
+            c.energy_ratios.0,
+            c.energy_ratios.1
         );
     }
+    s += "\nEnergy columns: the peak kinetic energy and the surface force's total work, each over \
+          the free energy the drop can release from its hemisphere (run::energy); a physical \
+          model stays below 1 in both.\n";
     let mut models: Vec<&str> = cases.iter().map(|c| c.model.as_str()).collect();
     models.dedup();
     s.push('\n');
