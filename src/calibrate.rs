@@ -51,6 +51,10 @@ pub struct Sample {
     /// Kinetic energy over the surface energy γ_l 4πR² of the volume-equivalent sphere
     /// (0 without surface tension).
     pub kinetic_over_surface: f64,
+    /// Work the surface force has done so far (its power m a·u dt, [`crate::step::StepStats`])
+    /// over the same surface energy: a force that derives from the surface energy could not
+    /// exceed the energy the drop loses, ~0 for a drop that starts round.
+    pub work_over_surface: f64,
     /// Standard deviation / mean of the surface particles' distances from the centre.
     pub radius_spread: f64,
     /// Largest / smallest eigenvalue of the liquid's inertia tensor about its centre (1 for
@@ -159,20 +163,19 @@ pub fn free_drop(
     let (mut sum, mut count) = (0.0, 0usize);
     let surface_energy = gamma * 4.0 * std::f64::consts::PI * r_eq * r_eq;
     let mut series = Vec::new();
+    let mut work = 0.0;
     for step in 0..steps {
-        sim.step().map_err(FreeDropError::Sim)?;
+        let st = sim.step().map_err(FreeDropError::Sim)?;
+        work += st.surface_work_j.0 + st.surface_work_j.1;
         bar.inc(1);
         if every > 0 && (step + 1) % every == 0 {
             let (radius_spread, _, _, anisotropy) = shape(&sim, l0);
-            let ke = sim.kinetic_energy();
+            let per_surface = |e: f64| if gamma > 0.0 { e / surface_energy } else { 0.0 };
             series.push(Sample {
                 step: step + 1,
                 speed_rms_max: speeds(&sim),
-                kinetic_over_surface: if gamma > 0.0 {
-                    ke / surface_energy
-                } else {
-                    0.0
-                },
+                kinetic_over_surface: per_surface(sim.kinetic_energy()),
+                work_over_surface: per_surface(work),
                 radius_spread,
                 anisotropy,
             });

@@ -91,8 +91,9 @@ enum Command {
         /// Average the core pressure from this step on.
         #[arg(long, default_value_t = 500)]
         average_from: u64,
-        /// Also print the drop every N steps: speeds, kinetic / surface energy, radius
-        /// spread and inertia anisotropy (how the spurious currents grow).
+        /// Also print the drop every N steps: speeds, kinetic energy and the surface
+        /// force's work over the surface energy, radius spread and inertia anisotropy (how
+        /// the spurious currents grow).
         #[arg(long, value_name = "N")]
         every: Option<u64>,
         /// Override a scenario value, e.g. --set wetting.calibration_relaxed=1 (repeatable).
@@ -177,14 +178,17 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             }
             let d = nureru::calibrate::free_drop(sc, average_from, every.unwrap_or(0), true)?;
             if !d.series.is_empty() {
-                println!("   step  rms [m/s]  max [m/s]  KE/(γA)  spread [%]  anisotropy");
+                println!(
+                    "   step  rms [m/s]  max [m/s]  KE/(γA)  work/(γA)  spread [%]  anisotropy"
+                );
                 for s in &d.series {
                     println!(
-                        "{:7}  {:9.4}  {:9.4}  {:7.4}  {:10.2}  {:10.3}",
+                        "{:7}  {:9.4}  {:9.4}  {:7.4}  {:9.4}  {:10.2}  {:10.3}",
                         s.step,
                         s.speed_rms_max.0,
                         s.speed_rms_max.1,
                         s.kinetic_over_surface,
+                        s.work_over_surface,
                         100.0 * s.radius_spread,
                         s.anisotropy
                     );
