@@ -276,6 +276,9 @@ impl Simulation {
     /// The work of the surface force in the coming predictor (see
     /// [`StepStats::surface_work_j`]); pinned particles get no force.
     fn surface_work(&self, dt: f64) -> (f64, f64) {
+        if self.forces.is_empty() {
+            return (0.0, 0.0); // no surface model (dam break, hydrostatics): no pass at all
+        }
         let m = self.liquid.density * self.radii.l0.powi(3);
         let (s, vel) = (&self.surface, &self.particles.vel);
         let mut work = (0.0, 0.0);
