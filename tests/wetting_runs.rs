@@ -162,3 +162,43 @@ fn free_drop_stays_round() {
         100.0 * d.radius_spread
     );
 }
+
+/// METHOD A12's two readings of "velocity = 0" for inner particles. With V-pin
+/// (`wetting.pinning = "full"`) every particle pinned in a step ends it exactly where it
+/// started and at rest; with V-pred (the default) only its predicted velocity is the
+/// wall's, and the pressure correction still moves some of them.
+#[test]
+fn full_pinning_holds_inner_particles_and_predictor_pinning_does_not() {
+    use nureru::step::Simulation;
+    use std::collections::HashMap;
+    let moved = |pinning: &str| -> (usize, f64) {
+        let set = [format!("wetting.pinning=\"{pinning}\"")];
+        let sc = builtin::load("glass-coarse", &set).unwrap();
+        let mut sim = Simulation::new(sc).unwrap();
+        let (mut pinned, mut largest) = (0, 0.0f64);
+        for _ in 0..30 {
+            let p = &sim.particles;
+            let before: HashMap<_, _> = (0..p.n_fluid()).map(|i| (p.id[i], p.pos[i])).collect();
+            sim.step().expect("stable");
+            let p = &sim.particles;
+            for i in 0..p.n_fluid() {
+                if sim.surface.pinned.get(i).copied().unwrap_or(false) {
+                    pinned += 1;
+                    let d = (p.pos[i] - before[&p.id[i]])
+                        .norm()
+                        .max(p.vel[i].norm() * 1e-6);
+                    largest = largest.max(d);
+                }
+            }
+        }
+        (pinned, largest / sim.radii.l0)
+    };
+    let (n_full, d_full) = moved("full");
+    let (n_pred, d_pred) = moved("predictor");
+    assert!(n_full > 1000 && n_pred > 1000, "pinned {n_full}, {n_pred}");
+    assert_eq!(d_full, 0.0, "held particles moved by {d_full:e} l0");
+    assert!(
+        d_pred > 1e-4,
+        "V-pred particles moved by at most {d_pred:e} l0"
+    );
+}

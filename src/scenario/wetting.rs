@@ -8,6 +8,9 @@ use serde::{Deserialize, Serialize};
 /// Known model names.
 pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
 
+/// Known pinning modes of inner particles (METHOD A12: V-pred, V-pin).
+pub const PINNING: &[&str] = &["predictor", "full"];
+
 /// `[wetting]`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -41,6 +44,11 @@ pub struct WettingSpec {
     /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred, METHOD
     /// A12); 0 switches pinning off.
     pub r_pin: f64,
+    /// How pinned inner particles are held (METHOD §7.2, A12): `predictor` (V-pred, the
+    /// default: u* = u_wall before the PPE, the pressure correction may still move them) or
+    /// `full` (V-pin, the literal reading: also u^{k+1} = u_wall and no correction or
+    /// collision move, so they stay where they are until they turn free-surface).
+    pub pinning: String,
     /// Width Dx of the Heaviside of eq. (38) (0.75, I8).
     pub heaviside_width: f64,
     /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
@@ -71,6 +79,7 @@ impl Default for WettingSpec {
             marrone_h: 1.05,
             r_wn: 3.1,
             r_pin: 3.1,
+            pinning: "predictor".into(),
             heaviside_width: 0.75,
             calibrate: true,
             calibration_relaxed: crate::calibrate::RELAXED_FACTOR,
@@ -232,6 +241,16 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             format!(
                 "must be in [0, {r_max}] l0 (0 = no pinning), got {}",
                 w.r_pin
+            ),
+        ));
+    }
+    if !PINNING.contains(&w.pinning.as_str()) {
+        return Err((
+            "wetting.pinning".into(),
+            format!(
+                "unknown pinning `{}`; known: {} (METHOD A12: V-pred, V-pin)",
+                w.pinning,
+                PINNING.join(", ")
             ),
         ));
     }

@@ -320,6 +320,14 @@ impl Simulation {
         self.collide(dt);
     }
 
+    /// Whether particle i is held at the wall's velocity through the whole step (V-pin,
+    /// `wetting.pinning = "full"`, METHOD A12): no collision and no pressure-correction
+    /// move, so `u^{k+1} = u_wall` and `r^{k+1} = r^k + dt u_wall`.
+    fn held(&self, i: usize) -> bool {
+        self.scenario.wetting.pinning == "full"
+            && self.surface.pinned.get(i).copied().unwrap_or(false)
+    }
+
     /// Step 3b: collisions of particles closer than the collision distance (at r*).
     fn collide(&mut self, dt: f64) {
         let pp = &self.scenario.pressure;
@@ -334,7 +342,12 @@ impl Simulation {
         let (p, nl) = (&self.particles, &self.nl);
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
-            .map(|i| model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind))
+            .map(|i| {
+                if self.held(i) {
+                    return Vec3::zeros();
+                }
+                model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind)
+            })
             .collect();
         let p = &mut self.particles;
         for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(&du) {
@@ -483,6 +496,9 @@ impl Simulation {
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
+                if self.held(i) {
+                    return Vec3::zeros();
+                }
                 iribe_nakaza2010::pressure_gradient(
                     i,
                     nl.near(i),
