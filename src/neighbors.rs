@@ -246,6 +246,44 @@ impl NeighborLists {
         Self::from_chunks(query, chunks)
     }
 
+    /// Lists of the particles `targets` (of `n` particles in all) holding every query particle
+    /// whose list contains them: the transpose of these lists restricted to `targets`, each
+    /// list in query order, all in the near part. For lists of one radius it equals a search
+    /// from the targets among the query particles (distance is symmetric) at a fraction of
+    /// its cost.
+    pub fn transposed(&self, targets: Vec<u32>, n: usize) -> Self {
+        let mut slot = vec![u32::MAX; n];
+        for (k, &t) in targets.iter().enumerate() {
+            slot[t as usize] = k as u32;
+        }
+        let mut start = vec![0u32; targets.len() + 1];
+        for &j in &self.j {
+            if let Some(s) = slot.get(j as usize).filter(|&&s| s != u32::MAX) {
+                start[*s as usize + 1] += 1;
+            }
+        }
+        for k in 1..start.len() {
+            start[k] += start[k - 1];
+        }
+        let mut fill = start.clone();
+        let mut j = vec![0u32; *start.last().unwrap_or(&0) as usize];
+        for q in 0..self.len() {
+            for &t in self.all(q) {
+                let s = slot[t as usize];
+                if s != u32::MAX {
+                    j[fill[s as usize] as usize] = self.query[q];
+                    fill[s as usize] += 1;
+                }
+            }
+        }
+        Self {
+            query: targets,
+            near_end: start[1..].to_vec(),
+            start,
+            j,
+        }
+    }
+
     /// Concatenate per-chunk (lengths, near lengths, indices) into one CSR.
     fn from_chunks(query: Vec<u32>, chunks: Vec<(Vec<u32>, Vec<u32>, Vec<u32>)>) -> Self {
         let mut start = Vec::with_capacity(query.len() + 1);

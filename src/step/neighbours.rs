@@ -94,15 +94,10 @@ impl Simulation {
             (&self.solid_bins, nf),
             (near2, max2),
         );
-        // Walls' candidates: liquid only (their solid neighbours are in `solid`).
-        lists.append(NeighborLists::build(
-            &self.grid,
-            pos,
-            &[&fluid_bins],
-            walls,
-            r2,
-            r2,
-        ));
+        // Walls' candidates: liquid only (their solid neighbours are in `solid`), the fluid
+        // lists read backwards (the same pairs as a search from the walls, which cost a third
+        // of every cell search).
+        lists.append(lists.transposed(walls, pos.len()));
         self.candidates.lists = lists;
         self.candidates.ref_pos = pos[..nf].to_vec();
         self.candidates.rebuilds += 1;
