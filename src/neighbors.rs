@@ -324,6 +324,9 @@ impl NeighborLists {
         let chunks = chunked_lists(&query, 192, |qi, out, far| {
             let p = pos[qi as usize];
             let c = grid.coords(&p);
+            // The (bin, item range) of every row the sphere reaches, so that the output is
+            // sized once per query instead of once per row (the rows are short).
+            let mut rows: Vec<(usize, std::ops::Range<usize>)> = Vec::with_capacity(64);
             for dz in -reach..=reach {
                 let z = c[2] + dz;
                 if z < 0 || z >= grid.dims[2] {
@@ -348,22 +351,21 @@ impl NeighborLists {
                     if x0 > x1 {
                         continue;
                     }
-                    for b in bins {
-                        let Some(range) = b.row(x0, x1, y, z) else {
-                            continue;
-                        };
-                        split_by_distance(
-                            &b.items[range.clone()],
-                            b.pos[range].iter().copied(),
-                            p,
-                            qi,
-                            (r_near2, r_max2),
-                            out,
-                            far,
-                        );
+                    for (k, b) in bins.iter().enumerate() {
+                        if let Some(range) = b.row(x0, x1, y, z) {
+                            rows.push((k, range));
+                        }
                     }
                 }
             }
+            let total: usize = rows.iter().map(|(_, r)| r.len()).sum();
+            let mut cursor = Cursor::open(out, far, total);
+            for (k, range) in rows {
+                let b = bins[k];
+                let at = b.pos[range.clone()].iter().copied();
+                cursor.split(&b.items[range], at, p, qi, (r_near2, r_max2));
+            }
+            cursor.close();
         });
         Self::from_chunks(query, chunks)
     }
@@ -401,33 +403,66 @@ fn chunked_lists(
 
 /// Append the `items` (at `positions`) within r² < `r_near2` of `p` to `near` and those with
 /// `r_near2` ≤ r² < `r_max2` to `far`, skipping `skip` (the query itself), in input order.
-/// Branch-free: every item is written to both lists and the counts advance by the tests,
-/// because the near/far/out decision is unpredictable and mispredictions dominated the
-/// branchy loop.
 #[inline]
 fn split_by_distance(
     items: &[u32],
     positions: impl Iterator<Item = Vec3>,
     p: Vec3,
     skip: u32,
-    (r_near2, r_max2): (f64, f64),
+    radii2: (f64, f64),
     near: &mut Vec<u32>,
     far: &mut Vec<u32>,
 ) {
-    let (base_n, base_f) = (near.len(), far.len());
-    near.resize(base_n + items.len(), 0);
-    far.resize(base_f + items.len(), 0);
-    let (mut n, mut f) = (base_n, base_f);
-    for (&j, q) in items.iter().zip(positions) {
-        let d2 = (q - p).norm_squared();
-        let other = j != skip;
-        near[n] = j;
-        far[f] = j;
-        n += usize::from(other & (d2 < r_near2));
-        f += usize::from(other & (d2 >= r_near2) & (d2 < r_max2));
+    let mut cursor = Cursor::open(near, far, items.len());
+    cursor.split(items, positions, p, skip, radii2);
+    cursor.close();
+}
+
+/// Write position in a near and a far list grown by room for `extra` items each, so that
+/// [`Cursor::split`] can write branch-free: every item is written to both lists and the
+/// counts advance by the tests, because the near/far/out decision is unpredictable and
+/// mispredictions dominated the branchy loop. [`Cursor::close`] trims the unused room.
+struct Cursor<'a> {
+    near: &'a mut Vec<u32>,
+    far: &'a mut Vec<u32>,
+    n: usize,
+    f: usize,
+}
+
+impl<'a> Cursor<'a> {
+    fn open(near: &'a mut Vec<u32>, far: &'a mut Vec<u32>, extra: usize) -> Self {
+        let (n, f) = (near.len(), far.len());
+        near.resize(n + extra, 0);
+        far.resize(f + extra, 0);
+        Self { near, far, n, f }
     }
-    near.truncate(n);
-    far.truncate(f);
+
+    /// Sort `items` (at `positions`, at most the room left) by distance from `p`.
+    #[inline]
+    fn split(
+        &mut self,
+        items: &[u32],
+        positions: impl Iterator<Item = Vec3>,
+        p: Vec3,
+        skip: u32,
+        (r_near2, r_max2): (f64, f64),
+    ) {
+        let (mut n, mut f) = (self.n, self.f);
+        for (&j, q) in items.iter().zip(positions) {
+            let d2 = (q - p).norm_squared();
+            let other = j != skip;
+            self.near[n] = j;
+            self.far[f] = j;
+            n += usize::from(other & (d2 < r_near2));
+            f += usize::from(other & (d2 >= r_near2) & (d2 < r_max2));
+        }
+        (self.n, self.f) = (n, f);
+    }
+
+    fn close(self) {
+        self.near.truncate(self.n);
+        self.far.truncate(self.f);
+    }
 }
 
 #[cfg(test)]
