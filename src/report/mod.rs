@@ -210,10 +210,13 @@ fn summary_rows(v: &Value) -> Vec<(String, String)> {
     if let Some(y) = young {
         add("Young angle", format!("{y:.1}°"));
     }
+    if let Some(p) = num(v, &["prescribed_angle_deg"]) {
+        add("Prescribed angle (kondo, eq. 6)", format!("{p:.1}°"));
+    }
     rows
 }
 
-const KNOWN_KEYS: [&str; 21] = [
+const KNOWN_KEYS: [&str; 22] = [
     "scenario",
     "status",
     "message",
@@ -235,6 +238,7 @@ const KNOWN_KEYS: [&str; 21] = [
     "contact_angle_fit_deg",
     "contact_angle_volume_deg",
     "young_angle_deg",
+    "prescribed_angle_deg",
 ];
 
 /// Final state, other measurements, time per phase and stability limits, where present.

@@ -104,7 +104,7 @@ pub fn human_summary(summary_json: &Value, run_dir: &Path) -> String {
         .iter()
         .filter_map(|(k, name)| num(v, &[k]).map(|a| format!("{name} {a:.1}°")))
         .collect();
-    let young = num(v, &["young_angle_deg"]).map(|a| format!("Young {a:.1}°"));
+    let young = reference_angles(v);
     match (angles.is_empty(), young) {
         (false, Some(y)) => line("contact angle", format!("{}  (vs {y})", angles.join(", "))),
         (false, None) => line("contact angle", angles.join(", ")),
@@ -152,6 +152,19 @@ fn energy_line(v: &Value) -> Option<String> {
     Some(line)
 }
 
+/// "Young Y°", or for a `kondo` run given another angle "prescribed P°, Young Y°": the
+/// angles a run's measured ones are compared with.
+fn reference_angles(v: &Value) -> Option<String> {
+    let young = num(v, &["young_angle_deg"]);
+    let prescribed = num(v, &["prescribed_angle_deg"]).filter(|p| young != Some(*p));
+    match (prescribed, young) {
+        (Some(p), Some(y)) => Some(format!("prescribed {p:.1}°, Young {y:.1}°")),
+        (Some(p), None) => Some(format!("prescribed {p:.1}°")),
+        (None, Some(y)) => Some(format!("Young {y:.1}°")),
+        (None, None) => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,6 +184,30 @@ mod tests {
             "young_angle_deg": 90.0,
             "some_future_key": [1, 2]
         })
+    }
+
+    /// A `kondo` run given an angle other than its solid's Young angle is compared with both;
+    /// one whose prescribed angle is the Young angle only with the Young angle.
+    #[test]
+    fn kondo_runs_name_the_prescribed_angle() {
+        let line = |v: Value| {
+            human_summary(&v, Path::new("r"))
+                .lines()
+                .nth(3)
+                .map(String::from)
+        };
+        let mut v = sample();
+        v["prescribed_angle_deg"] = serde_json::json!(60.0);
+        assert_eq!(
+            line(v).as_deref(),
+            Some("  contact angle  θ/2 85.2°, fit 84.1°  (vs prescribed 60.0°, Young 90.0°)")
+        );
+        let mut v = sample();
+        v["prescribed_angle_deg"] = serde_json::json!(90.0);
+        assert_eq!(
+            line(v).as_deref(),
+            Some("  contact angle  θ/2 85.2°, fit 84.1°  (vs Young 90.0°)")
+        );
     }
 
     #[test]

@@ -353,10 +353,18 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             }
         }
     }
-    if let Ok(Some(w)) = sc.resolve_wetting()
-        && let Some(y) = w.young_angle_deg
-    {
-        summary.measurements.insert("young_angle_deg".into(), y);
+    if let Ok(Some(w)) = sc.resolve_wetting() {
+        if let Some(y) = w.young_angle_deg {
+            summary.measurements.insert("young_angle_deg".into(), y);
+        }
+        // The angle the `kondo` model was given (eq. 6): what its drop should reach.
+        if sc.wetting.model == "kondo"
+            && let Some(p) = w.kondo_angle_deg
+        {
+            summary
+                .measurements
+                .insert("prescribed_angle_deg".into(), p);
+        }
     }
     summary.energy_budget = budget;
     summary.write(&dir.join("summary.json"))?;
