@@ -569,4 +569,31 @@ mod tests {
             assert_eq!(all, bf(3.1));
         }
     }
+
+    /// The transposed lists of some target particles hold, in query order, exactly the query
+    /// particles within the radius of each target (what a search from the targets among the
+    /// queries would find).
+    #[test]
+    fn transposed_lists_match_brute_force() {
+        let mut u = crate::test_rng::uniform(777);
+        let pos: Vec<Vec3> = (0..400)
+            .map(|_| Vec3::new(8.0 * u(), 8.0 * u(), 6.0 * u()))
+            .collect();
+        let grid = CellGrid::new(Vec3::repeat(-1.0), Vec3::new(9.0, 9.0, 7.0), 3.5);
+        let bins = Bins::build(&grid, &pos, 0..pos.len());
+        let r2 = 3.5 * 3.5;
+        let queries: Vec<u32> = (0..300).collect();
+        let nl = NeighborLists::build(&grid, &pos, &[&bins], queries, r2, r2);
+        let targets: Vec<u32> = (250..400).step_by(7).collect();
+        let t = nl.transposed(targets.clone(), pos.len());
+        assert_eq!(t.query, targets);
+        for (slot, &ti) in targets.iter().enumerate() {
+            let expect: Vec<u32> = (0..300u32)
+                .filter(|&q| q != ti && (pos[q as usize] - pos[ti as usize]).norm_squared() < r2)
+                .collect();
+            assert!(!expect.is_empty());
+            assert_eq!(t.all(slot), expect.as_slice(), "target {ti}");
+            assert_eq!(t.near(slot), t.all(slot));
+        }
+    }
 }
