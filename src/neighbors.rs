@@ -437,7 +437,7 @@ impl<'a> Cursor<'a> {
         Self { near, far, n, f }
     }
 
-    /// Sort `items` (at `positions`, at most the room left) by distance from `p`.
+    /// Split `items` (at `positions`, at most the room left) by distance from `p`.
     #[inline]
     fn split(
         &mut self,
