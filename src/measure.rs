@@ -37,7 +37,7 @@ pub fn contact_angle_half_deg(
         return None;
     }
     let z_max = liquid.iter().map(|p| p.z).fold(f64::MIN, f64::max);
-    let a = contact_radius(liquid, l0)?;
+    let a = contact_radius(liquid, wall_top_z, l0)?;
     let h = z_max - wall_top_z;
     Some((2.0 * (h / a).atan()).to_degrees())
 }
@@ -97,7 +97,13 @@ pub fn main_body(pos: &[Vec3], link: f64) -> Vec<usize> {
 
 /// Contact radius a [m] of the θ/2 protocol (METHOD §10.1): mean over 36 azimuth bins of the
 /// outermost first-layer particle's distance from the vertical centroid axis, + l0/2.
-pub fn contact_radius(liquid: &[Vec3], l0: f64) -> Option<f64> {
+///
+/// The first layer is every particle below half a spacing above the layer's nominal height,
+/// l0 above the top wall layer's centres (`wall_top_z`), or above the lowest particle if the
+/// whole drop sits higher. Taking the lowest particle alone as the layer's height let one
+/// particle nestled deep between the wall particles (0.3 l0 above them in a nylon run)
+/// leave most of the real first layer out, shrink a and raise θ/2 and the volume angle.
+pub fn contact_radius(liquid: &[Vec3], wall_top_z: f64, l0: f64) -> Option<f64> {
     if liquid.is_empty() {
         return None;
     }
@@ -107,9 +113,10 @@ pub fn contact_radius(liquid: &[Vec3], l0: f64) -> Option<f64> {
         liquid.iter().map(|p| p.y).sum::<f64>() / n,
     );
     let z_min = liquid.iter().map(|p| p.z).fold(f64::MAX, f64::min);
+    let layer = z_min.max(wall_top_z + l0);
     const BINS: usize = 36;
     let mut outer = [f64::NAN; BINS];
-    for p in liquid.iter().filter(|p| p.z < z_min + 0.5 * l0) {
+    for p in liquid.iter().filter(|p| p.z < layer + 0.5 * l0) {
         let (dx, dy) = (p.x - cx, p.y - cy);
         let az = dy.atan2(dx) + std::f64::consts::PI;
         let b = ((az / (2.0 * std::f64::consts::PI) * BINS as f64) as usize).min(BINS - 1);
@@ -220,7 +227,7 @@ pub fn contact_angles(
         .filter(|&&i| surface.get(i).copied().unwrap_or(false))
         .map(|&i| liquid[i])
         .collect();
-    let a = contact_radius(&pos, l0);
+    let a = contact_radius(&pos, wall_top_z, l0);
     ContactAngles {
         half: contact_angle_half_deg(&pos, wall_top_z, l0),
         fit: contact_angle_fit_deg(&surf, wall_top_z, l0),

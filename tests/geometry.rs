@@ -413,4 +413,18 @@ fn a_drop_off_the_plate_has_no_contact_angle() {
         .collect();
     let off = contact_angles(&lifted, &surface, wall_top, l0);
     assert_eq!(off, Default::default(), "lifted drop measured: {off:?}");
+    // One particle sunk between the wall particles (0.3 l0 above their centres, as seen in
+    // runs) does not change the contact radius: the first layer is still the layer on the
+    // wall, not the band just above that one particle.
+    let mut sunk = pos.to_vec();
+    let centre = sunk
+        .iter()
+        .position(|p| p.z == 0.0 && p.x.abs() < 1e-9 && p.y.abs() < 1e-9)
+        .expect("a particle at the centre of the base");
+    sunk[centre].z = wall_top + 0.3 * l0;
+    let a0 = nureru::measure::contact_radius(pos, wall_top, l0).expect("radius");
+    let a1 = nureru::measure::contact_radius(&sunk, wall_top, l0).expect("radius");
+    assert!((a1 - a0).abs() < 1e-12, "contact radius {a0:e} -> {a1:e}");
+    let moved = contact_angles(&sunk, &surface, wall_top, l0);
+    assert!((moved.half.expect("θ/2") - half).abs() < 1e-9, "{moved:?}");
 }
