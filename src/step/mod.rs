@@ -320,12 +320,12 @@ impl Simulation {
         self.collide(dt);
     }
 
-    /// Whether particle i is held at the wall's velocity through the whole step (V-pin,
-    /// `wetting.pinning = "full"`, METHOD A12): no collision and no pressure-correction
-    /// move, so `u^{k+1} = u_wall` and `r^{k+1} = r^k + dt u_wall`.
-    fn held(&self, i: usize) -> bool {
-        self.scenario.wetting.pinning == "full"
-            && self.surface.pinned.get(i).copied().unwrap_or(false)
+    /// The flags of the fluid particles held at the wall's velocity through the whole step
+    /// (V-pin, `wetting.pinning = "full"`, METHOD A12): no collision and no
+    /// pressure-correction move, so `u^{k+1} = u_wall` and `r^{k+1} = r^k + dt u_wall`.
+    /// None under V-pred. Read through [`is_held`].
+    fn held(&self) -> Option<&[bool]> {
+        (self.scenario.wetting.pinning == "full").then_some(&self.surface.pinned[..])
     }
 
     /// Step 3b: collisions of particles closer than the collision distance (at r*).
@@ -339,11 +339,11 @@ impl Simulation {
             restitution: pp.collision_restitution,
         };
         let nf = self.particles.n_fluid();
-        let (p, nl) = (&self.particles, &self.nl);
+        let (p, nl, held) = (&self.particles, &self.nl, self.held());
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
-                if self.held(i) {
+                if is_held(held, i) {
                     return Vec3::zeros();
                 }
                 model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind)
@@ -493,10 +493,11 @@ impl Simulation {
         let (c, nl, press) = (self.pressure_cloud(), &self.nl, &self.particles.press);
         let rho = self.liquid.density;
         let corrected = pp.corrected_gradient;
+        let held = self.held();
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
-                if self.held(i) {
+                if is_held(held, i) {
                     return Vec3::zeros();
                 }
                 iribe_nakaza2010::pressure_gradient(
@@ -595,6 +596,11 @@ impl Simulation {
         self.free_surface.retain(|_| *k.next().unwrap_or(&true));
         removed
     }
+}
+
+/// Whether fluid particle i is held under V-pin (see [`Simulation::held`]).
+fn is_held(held: Option<&[bool]>, i: usize) -> bool {
+    held.is_some_and(|h| h.get(i).copied().unwrap_or(false))
 }
 
 fn ms(t: Instant) -> f64 {
