@@ -56,15 +56,36 @@ impl Csr {
         (&self.col[a..b], &self.val[a..b])
     }
 
-    /// Row `r` of A times x, summed in stored order.
+    /// Row `r` of A times x (see [`Csr::row_dot_with`]).
     #[inline]
     pub fn row_dot(&self, r: usize, x: &[f64]) -> f64 {
+        self.row_dot_with(r, |c| x[c])
+    }
+
+    /// Row `r` of A times the vector whose entry c is `x(c)`.
+    ///
+    /// Four partial sums over the entries k ≡ 0, 1, 2, 3 (mod 4), added as
+    /// `(s0 + s1) + (s2 + s3)`, then the tail in order: a fixed order (deterministic for any
+    /// thread count), and four independent add chains instead of one. A single chain made
+    /// the product latency-bound (one floating-point add latency per entry): on the paper's
+    /// drop (~80 entries per row) the whole PPE solve went from 2.52 to 1.7 ms
+    /// (`glass-phases/ppe_solve`, criterion, same session).
+    #[inline]
+    pub fn row_dot_with(&self, r: usize, x: impl Fn(usize) -> f64) -> f64 {
         let (col, val) = self.row(r);
-        let mut s = 0.0;
-        for (&c, &v) in col.iter().zip(val) {
-            s += v * x[c as usize];
+        let mut s = [0.0f64; 4];
+        let (cq, ct) = col.split_at(col.len() / 4 * 4);
+        let (vq, vt) = val.split_at(cq.len());
+        for (c, v) in cq.chunks_exact(4).zip(vq.chunks_exact(4)) {
+            for k in 0..4 {
+                s[k] += v[k] * x(c[k] as usize);
+            }
         }
-        s
+        let mut tail = 0.0;
+        for (&c, &v) in ct.iter().zip(vt) {
+            tail += v * x(c as usize);
+        }
+        (s[0] + s[1]) + (s[2] + s[3]) + tail
     }
 
     /// y = A x (rows in parallel chunks; each row summed in stored order, so deterministic).

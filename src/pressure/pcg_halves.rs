@@ -3,14 +3,21 @@
 //!
 //! At this size a rayon-parallel iteration gains nothing (measured: 3.50 vs 3.58 ms per
 //! solve), because each of the three synchronisations per iteration wakes pool threads.
-//! Here the two halves run on the calling thread and one scoped helper thread that meet at a
-//! spinning barrier. The arithmetic does not depend on the threads: every reduction is
+//! Here the two halves are one `rayon::join` for the whole solve, and meet at a spinning
+//! barrier once per synchronisation. (A helper `std::thread` did the same, but it competed
+//! for the two cores with rayon's workers, which spin for a while after every parallel pass
+//! of the step: its solves were ~40 % slower per iteration inside a run than alone.) The
+//! first half waits a little for the second to start; if no pool thread takes it in time
+//! (one core, or a pool busy elsewhere), the calling thread runs both halves, so the solve
+//! can never hang on a barrier. The arithmetic does not depend on the threads: every reduction is
 //! `half 0 + half 1`, each half summed in row order, and the one-thread path
 //! ([`set_split`]`(false)`, or a single-core machine) computes exactly the same sums, so
 //! results are bit-identical for any thread count.
 
 use super::csr::Csr;
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU8, AtomicU64, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
 /// Whether solves may use a helper thread (process-wide; `nureru sweep` turns it off when
 /// several runs already share the cores).
@@ -55,7 +62,6 @@ struct Shared {
     /// [half][pq, rz, rr]
     partial: [[AtomicU64; 3]; 2],
     barrier: SpinBarrier,
-    split: bool,
 }
 
 impl Shared {
@@ -72,9 +78,9 @@ impl Shared {
         let get = |h: usize| f64::from_bits(self.partial[h][k].load(Ordering::Relaxed));
         get(0) + get(1)
     }
-    /// Both halves have published: with one thread there is nobody to wait for.
-    fn sync(&self) {
-        if self.split {
+    /// Both halves have published: with one thread (`split == false`) nobody to wait for.
+    fn sync(&self, split: bool) {
+        if split {
             self.barrier.wait();
         }
     }
@@ -97,11 +103,7 @@ impl Half<'_> {
         let mut pq = 0.0;
         for (k, q) in self.q.iter_mut().enumerate() {
             let row = self.lo + k;
-            let (col, val) = a.row(row);
-            let mut v = 0.0;
-            for (&c, &w) in col.iter().zip(val) {
-                v += w * s.p(c as usize);
-            }
+            let v = a.row_dot_with(row, |c| s.p(c));
             *q = v;
             pq += v * s.p(row);
         }
@@ -132,13 +134,19 @@ impl Half<'_> {
 }
 
 /// The CG iteration of one half; both halves take the same decisions from the same totals.
-/// With one thread (`s.split == false`) `halves` holds both and they alternate.
-fn iterate(a: &Csr, halves: &mut [Half], s: &Shared, tol_abs: f64, max_iter: u32) -> (u32, f64) {
+/// With one thread (`split == false`) `halves` holds both and they alternate.
+fn iterate(
+    a: &Csr,
+    halves: &mut [Half],
+    s: &Shared,
+    split: bool,
+    (tol_abs, max_iter): (f64, u32),
+) -> (u32, f64) {
     let (mut rz, mut rr) = (s.total(1), s.total(2));
     let mut it = 0;
     while rr.sqrt() > tol_abs && it < max_iter {
         halves.iter_mut().for_each(|h| h.product(a, s));
-        s.sync();
+        s.sync(split);
         let pq = s.total(0);
         if pq <= 0.0 || !pq.is_finite() {
             break;
@@ -147,13 +155,13 @@ fn iterate(a: &Csr, halves: &mut [Half], s: &Shared, tol_abs: f64, max_iter: u32
         // The three syncs keep each partial slot from being rewritten before the other half
         // has read it: p·q is rewritten after the third, r·z and r·r after the next first.
         halves.iter_mut().for_each(|h| h.update(alpha, s));
-        s.sync();
+        s.sync(split);
         let rz_new = s.total(1);
         rr = s.total(2);
         let beta = rz_new / rz;
         rz = rz_new;
         halves.iter().for_each(|h| h.direction(beta, s));
-        s.sync();
+        s.sync(split);
         it += 1;
     }
     (it, rr.sqrt())
@@ -175,8 +183,6 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol_abs: f64, max_iter: u32) -> 
             arrived: AtomicUsize::new(0),
             generation: AtomicUsize::new(0),
         },
-        split: SPLIT.load(Ordering::Relaxed)
-            && std::thread::available_parallelism().is_ok_and(|c| c.get() >= 2),
     };
     let (x0, x1) = x.split_at_mut(mid);
     let (d0, d1) = inv_diag.split_at(mid);
@@ -199,21 +205,49 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol_abs: f64, max_iter: u32) -> 
             inv_diag,
         }
     });
-    if !s.split {
-        return iterate(a, &mut [h0, h1], &s, tol_abs, max_iter);
+    let limits = (tol_abs, max_iter);
+    if !(SPLIT.load(Ordering::Relaxed) && rayon::current_num_threads() >= 2) {
+        return iterate(a, &mut [h0, h1], &s, false, limits);
     }
-    std::thread::scope(|scope| {
-        let helper = scope.spawn(|| {
-            let mut h = [h1];
-            iterate(a, &mut h, &s, tol_abs, max_iter)
-        });
-        let mine = iterate(a, &mut [h0], &s, tol_abs, max_iter);
-        // Both halves took the same decisions from the same totals.
-        let theirs = helper.join().expect("PCG helper thread");
-        debug_assert_eq!(mine, theirs);
-        mine
-    })
+    // Who runs the second half: decided once, by the first compare-exchange to succeed.
+    const PENDING: u8 = 0;
+    const HELPER: u8 = 1;
+    const ALONE: u8 = 2;
+    let state = AtomicU8::new(PENDING);
+    let second = Mutex::new(Some(h1));
+    let take = || second.lock().map(|mut h| h.take()).ok().flatten();
+    let claim = |to: u8| {
+        state
+            .compare_exchange(PENDING, to, Ordering::AcqRel, Ordering::Acquire)
+            .is_ok()
+    };
+    let (mine, theirs) = rayon::join(
+        || {
+            let start = Instant::now();
+            while state.load(Ordering::Acquire) == PENDING {
+                if start.elapsed() > HELPER_WAIT && claim(ALONE) {
+                    let h1 = take().expect("the second half is still here");
+                    return iterate(a, &mut [h0, h1], &s, false, limits);
+                }
+                std::hint::spin_loop();
+            }
+            iterate(a, &mut [h0], &s, true, limits)
+        },
+        || {
+            claim(HELPER).then(|| {
+                let h1 = take().expect("the second half is still here");
+                iterate(a, &mut [h1], &s, true, limits)
+            })
+        },
+    );
+    // Both halves took the same decisions from the same totals.
+    debug_assert!(theirs.is_none_or(|t| t == mine));
+    mine
 }
+
+/// How long the first half waits for a pool thread to start the second (a sleeping rayon
+/// worker wakes within tens of microseconds; a solve takes milliseconds).
+const HELPER_WAIT: Duration = Duration::from_micros(200);
 
 #[cfg(test)]
 mod tests {
