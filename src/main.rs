@@ -116,7 +116,15 @@ enum ScenarioAction {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match dispatch(cli) {
+    // The command runs on a worker of the thread pool rather than on the main thread: each
+    // parallel pass of a step then starts where the previous one ended, with one pool thread
+    // to wake instead of two, and the main thread does not sleep and wake around every pass.
+    let pool = rayon::ThreadPoolBuilder::new().stack_size(8 << 20).build();
+    let outcome = match pool {
+        Ok(pool) => pool.install(|| dispatch(cli)),
+        Err(_) => dispatch(cli),
+    };
+    match outcome {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");

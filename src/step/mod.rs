@@ -151,7 +151,16 @@ impl Simulation {
 
     /// Advance one time step (METHOD §9.1). On divergence the state of the start of the
     /// step is restored and an error returned.
+    ///
+    /// The step runs on a worker of the current rayon pool (inline if the caller is one
+    /// already, as `nureru` commands are): every parallel pass then starts from a worker with
+    /// one other thread to wake, instead of from a caller that sleeps and wakes around each of
+    /// the ~25 passes (interleaved runs of the paper's glass drop: ~9 % per step).
     pub fn step(&mut self) -> Result<StepStats, SimError> {
+        rayon::scope(|_| self.step_on_pool())
+    }
+
+    fn step_on_pool(&mut self) -> Result<StepStats, SimError> {
         let dt = self.scenario.numerics.dt;
         let nf = self.particles.n_fluid();
         let mut st = StepStats::default();
