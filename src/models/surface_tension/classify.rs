@@ -111,7 +111,8 @@ impl Classifier {
             if d > self.re_st || d == 0.0 {
                 continue;
             }
-            let e = r / d;
+            // One division (a vector over a scalar divides each component).
+            let e = r * (1.0 / d);
             if c.kind[j] == Kind::Fluid {
                 s_l += e * g(d, self.l0, self.re_st);
             } else {

@@ -49,7 +49,8 @@ pub fn curvature(
         if d == 0.0 {
             continue;
         }
-        sum_sin += n_in.cross(&(r / d)).norm();
+        // |n × r| / d rather than |n × (r/d)|: one division instead of three.
+        sum_sin += n_in.cross(&r).norm() / d;
         side += r.dot(n_in);
         n += 1;
     }
