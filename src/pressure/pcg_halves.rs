@@ -19,11 +19,11 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicU8, AtomicU64, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-/// Whether solves may use a helper thread (process-wide; `nureru sweep` turns it off when
+/// Whether solves may use a second pool thread (process-wide; `nureru sweep` turns it off when
 /// several runs already share the cores).
 static SPLIT: AtomicBool = AtomicBool::new(true);
 
-/// Allow (default) or forbid the helper thread of mid-sized solves. Results do not change.
+/// Allow (default) or forbid the second thread of mid-sized solves. Results do not change.
 pub fn set_split(on: bool) {
     SPLIT.store(on, Ordering::Relaxed);
 }
@@ -281,7 +281,7 @@ mod tests {
         (Csr::from_rows(&rows), b)
     }
 
-    /// With and without the helper thread the solution is the same to the last bit, and it
+    /// With and without the second thread the solution is the same to the last bit, and it
     /// solves the system.
     #[test]
     fn two_threads_and_one_give_identical_bits() {
