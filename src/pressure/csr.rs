@@ -68,8 +68,8 @@ impl Csr {
     /// `(s0 + s1) + (s2 + s3)`, then the tail in order: a fixed order (deterministic for any
     /// thread count), and four independent add chains instead of one. A single chain made
     /// the product latency-bound (one floating-point add latency per entry): on the paper's
-    /// drop (~80 entries per row) the whole PPE solve went from 2.52 to 1.7 ms
-    /// (`glass-phases/ppe_solve`, criterion, same session).
+    /// drop (~80 entries per row) the one-thread solve went from 3.76 to 2.77 ms
+    /// (`glass-phases/ppe_solve_one_thread`, criterion, old and new in one session).
     #[inline]
     pub fn row_dot_with(&self, r: usize, x: impl Fn(usize) -> f64) -> f64 {
         let (col, val) = self.row(r);

@@ -19,6 +19,7 @@ use crate::scenario::{Liquid, Scenario};
 use rayon::prelude::*;
 use std::time::Instant;
 
+mod guard;
 mod neighbours;
 mod stats;
 use neighbours::Candidates;
@@ -155,7 +156,8 @@ impl Simulation {
     /// The step runs on a worker of the current rayon pool (inline if the caller is one
     /// already, as `nureru` commands are): every parallel pass then starts from a worker with
     /// one other thread to wake, instead of from a caller that sleeps and wakes around each of
-    /// the ~25 passes (interleaved runs of the paper's glass drop: ~9 % per step).
+    /// the ~25 passes (with the pool of `nureru`'s commands, interleaved runs of the paper's
+    /// glass drop went from 10.72 to 9.41 ms per step).
     pub fn step(&mut self) -> Result<StepStats, SimError> {
         rayon::scope(|_| self.step_on_pool())
     }
@@ -538,72 +540,6 @@ impl Simulation {
             self.number_density[i as usize] = n_star[s] / n0;
             self.free_surface[i as usize] = dirichlet[s];
         }
-    }
-
-    /// Step 8: NaN or a speed above `blowup_courant · l0/dt` is a divergence.
-    fn check_state(&self, dt: f64) -> Result<(), SimError> {
-        let p = &self.particles;
-        let limit = self.scenario.numerics.blowup_courant * self.radii.l0 / dt;
-        let bad = (0..p.n_fluid()).into_par_iter().find_first(|&i| {
-            let (u, x) = (p.vel[i], p.pos[i]);
-            u.norm().is_nan()
-                || u.norm() > limit
-                || !x.iter().all(|c| c.is_finite())
-                || !p.press[i].is_finite()
-        });
-        match bad {
-            None => Ok(()),
-            Some(i) => {
-                let u = p.vel[i].norm();
-                let reason = if u.is_finite()
-                    && p.pos[i].iter().all(|c| c.is_finite())
-                    && p.press[i].is_finite()
-                {
-                    format!(
-                        "moves at {u:.3e} m/s, above the blow-up limit {limit:.3e} m/s (Courant {:.2})",
-                        u * dt / self.radii.l0
-                    )
-                } else {
-                    "has a non-finite position, velocity or pressure (NaN)".to_string()
-                };
-                Err(SimError::Diverged {
-                    step: self.steps + 1,
-                    time: self.time,
-                    particle: p.id[i],
-                    reason,
-                })
-            }
-        }
-    }
-
-    /// Remove fluid particles outside the domain; returns how many.
-    fn remove_escaped(&mut self) -> usize {
-        let (lo, hi) = self.domain;
-        let p = &self.particles;
-        let out: Vec<bool> = (0..p.n_fluid())
-            .map(|i| {
-                (0..3).any(|a| !(p.pos[i][a] >= lo[a] && p.pos[i][a] <= hi[a]))
-                    || self.grid.cell_of(&p.pos[i]).is_none()
-            })
-            .collect();
-        if !out.iter().any(|&o| o) {
-            return 0;
-        }
-        let keep: Vec<bool> = (0..self.particles.len())
-            .map(|i| i >= out.len() || !out[i])
-            .collect();
-        let removed = self.particles.remove_fluid(&out);
-        self.surface = SurfaceReport::default();
-        let (nf, n) = (self.particles.n_fluid(), self.particles.len());
-        self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
-        let filt = |v: &mut Vec<f64>| {
-            let mut k = keep.iter();
-            v.retain(|_| *k.next().unwrap_or(&true));
-        };
-        filt(&mut self.number_density);
-        let mut k = keep.iter();
-        self.free_surface.retain(|_| *k.next().unwrap_or(&true));
-        removed
     }
 }
 
