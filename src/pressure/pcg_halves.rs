@@ -312,4 +312,42 @@ mod tests {
             1e-10 * bnorm
         );
     }
+
+    /// With the pool's other thread busy, nobody takes the second half: the caller runs both
+    /// halves after its short wait instead of hanging at the barrier, and the bits are those
+    /// of a one-thread pool.
+    #[test]
+    fn a_busy_pool_falls_back_to_the_caller_with_the_same_bits() {
+        let (a, b) = system(2001);
+        let tol = 1e-10 * b.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let solve_in = |threads: usize, busy_neighbour: bool| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("pool");
+            let mut x = vec![0.0; b.len()];
+            let busy = AtomicBool::new(busy_neighbour);
+            let out = pool.install(|| {
+                rayon::join(
+                    || {
+                        while busy.load(Ordering::Acquire) {
+                            std::hint::spin_loop();
+                        }
+                    },
+                    || {
+                        let out = solve(&a, &b, &mut x, tol, 5000);
+                        busy.store(false, Ordering::Release);
+                        out
+                    },
+                )
+                .1
+            });
+            (x, out)
+        };
+        let (x1, (it1, r1)) = solve_in(1, false);
+        let (x2, (it2, r2)) = solve_in(2, true);
+        assert!(it1 > 10 && r1 <= tol, "{it1} iterations, residual {r1:e}");
+        assert_eq!((it1, r1.to_bits()), (it2, r2.to_bits()));
+        assert!(x1.iter().zip(&x2).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
 }
