@@ -344,3 +344,29 @@ fn iribe_nakaza_gradient_exact_next_to_a_wall_with_dummies() {
         assert!(e < 1e-10, "{target:?}: relative error {e:e}, g = {g}");
     }
 }
+
+/// The collision model's two distances: at 0.85 l0 a fluid particle moving towards a wall
+/// particle at 1 m/s bounces off it (an infinite mass: the approach speed becomes −e),
+/// while the same approach to a fluid particle is left alone (0.85 > 0.8 l0).
+#[test]
+fn collision_distance_for_walls_is_separate_from_fluid_pairs() {
+    use nureru::operators::collision::Collision;
+    let model = Collision {
+        distance: 0.8 * L0,
+        wall_distance: 0.9 * L0,
+        restitution: 0.2,
+    };
+    let pos = [Vec3::zeros(), Vec3::new(0.0, 0.0, -0.85 * L0)];
+    let vel = [Vec3::new(0.0, 0.0, -1.0), Vec3::zeros()];
+    let du_wall = model.velocity_change(0, &[1], &pos, &vel, &[Kind::Fluid, Kind::Wall]);
+    assert!(
+        (du_wall - Vec3::new(0.0, 0.0, 1.2)).norm() < 1e-12,
+        "{du_wall:?}"
+    );
+    let du_fluid = model.velocity_change(0, &[1], &pos, &vel, &[Kind::Fluid, Kind::Fluid]);
+    assert_eq!(du_fluid, Vec3::zeros());
+    // Moving apart: no collision whatever the distance.
+    let away = [Vec3::new(0.0, 0.0, 1.0), Vec3::zeros()];
+    let du_away = model.velocity_change(0, &[1], &pos, &away, &[Kind::Fluid, Kind::Wall]);
+    assert_eq!(du_away, Vec3::zeros());
+}

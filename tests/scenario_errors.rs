@@ -278,6 +278,19 @@ fn negative_neighbour_skin_names_key_and_line() {
 }
 
 #[test]
+fn impossible_wall_collision_distance_names_key_and_line() {
+    let text = format!("{BASE}\n[pressure]\nwall_collision_distance = 2.0\n");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert_names(
+        &e,
+        "pressure.wall_collision_distance",
+        line_of(&text, "wall_collision_distance =", 1),
+    );
+    assert!(e.to_string().contains("1.5"), "{e}");
+}
+
+#[test]
 fn zero_dt_names_key_and_line() {
     let text = BASE.replace("dt = 1.0e-5", "dt = 0.0");
     let e = parse_err(&text);

@@ -202,3 +202,45 @@ fn full_pinning_holds_inner_particles_and_predictor_pinning_does_not() {
         "V-pred particles moved by at most {d_pred:e} l0"
     );
 }
+
+/// The Kondo drop given 30° on glass-coarse: C_sl pulls near-wall particles down, and a
+/// fluid–wall collision distance below the wall's hollows (0.8 l0 lets a particle sink to
+/// √(0.8² − ½) = 0.37 l0 above the top layer) let one through the plate until the run blew
+/// up at step 1,117. With `pressure.wall_collision_distance` = 0.9 l0 no particle comes
+/// closer to the top wall layer than √(0.9² − ½) = 0.56 l0 less what one pressure
+/// correction moves it, and the drop's kinetic energy stays within what it can release.
+#[test]
+fn a_hydrophilic_kondo_drop_stays_above_the_wall() {
+    use nureru::particles::Kind;
+    use nureru::step::Simulation;
+    let set = [
+        "wetting.model=\"kondo\"".into(),
+        "wetting.contact_angle_deg=30.0".into(),
+    ];
+    let sc = builtin::load("glass-coarse", &set).unwrap();
+    let mut sim = Simulation::new(sc).unwrap();
+    let p = &sim.particles;
+    let top = (0..p.len())
+        .filter(|&i| p.kind[i] == Kind::Wall)
+        .map(|i| p.pos[i].z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let l0 = sim.radii.l0;
+    let mut lowest = f64::INFINITY;
+    for step in 0..1500 {
+        if let Err(e) = sim.step() {
+            panic!("step {step}: {e}");
+        }
+        let p = &sim.particles;
+        let z = (0..p.n_fluid())
+            .map(|i| p.pos[i].z)
+            .fold(f64::INFINITY, f64::min);
+        lowest = lowest.min((z - top) / l0);
+    }
+    println!(
+        "kondo 30° on glass-coarse: lowest fluid particle {lowest:.3} l0 above the top wall layer"
+    );
+    assert!(
+        lowest >= 0.5,
+        "a fluid particle came within {lowest:.3} l0 of the top wall layer"
+    );
+}

@@ -11,8 +11,10 @@ use crate::particles::{Kind, Vec3};
 /// Collision parameters.
 #[derive(Debug, Clone, Copy)]
 pub struct Collision {
-    /// Pairs closer than this [m] collide (scenario default 0.8 l0).
+    /// Fluid pairs closer than this [m] collide (scenario default 0.8 l0).
     pub distance: f64,
+    /// A fluid particle closer than this [m] to a solid particle collides with it.
+    pub wall_distance: f64,
     /// Coefficient of restitution (default 0.2).
     pub restitution: f64,
 }
@@ -29,11 +31,17 @@ impl Collision {
         kind: &[Kind],
     ) -> Vec3 {
         let mut du = Vec3::zeros();
-        let d2 = self.distance * self.distance;
+        let d2_fluid = self.distance * self.distance;
+        let d2_wall = self.wall_distance * self.wall_distance;
         for &j in nbrs {
             let j = j as usize;
             let r = pos[j] - pos[i];
             let rr = r.norm_squared();
+            let d2 = if kind[j] == Kind::Fluid {
+                d2_fluid
+            } else {
+                d2_wall
+            };
             if rr >= d2 || rr == 0.0 {
                 continue;
             }

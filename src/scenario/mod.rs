@@ -138,6 +138,10 @@ pub struct PressureParams {
     /// Collision distance in l0 for the pairwise collision model (0 = off; not in the
     /// paper, standard MPS practice, see `operators::collision`).
     pub collision_distance: f64,
+    /// Collision distance in l0 for a fluid particle approaching a solid (wall, dummy or
+    /// structure) particle (0 = off). Separate from `collision_distance` so that the wall's
+    /// hollows can be closed to fluid particles without changing fluid–fluid contacts.
+    pub wall_collision_distance: f64,
     /// Coefficient of restitution of the collision model.
     pub collision_restitution: f64,
 }
@@ -385,6 +389,7 @@ impl Default for PressureParams {
             monaghan_power: 4,
             corrected_gradient: true,
             collision_distance: 0.8,
+            wall_collision_distance: 0.9,
             collision_restitution: 0.2,
         }
     }

@@ -136,6 +136,20 @@ pub fn validate(sc: &Scenario) -> Check {
             format!("must be in [0, beta = {}], got {}", p.beta, p.beta_low),
         ));
     }
+    for (k, v) in [
+        ("pressure.collision_distance", p.collision_distance),
+        (
+            "pressure.wall_collision_distance",
+            p.wall_collision_distance,
+        ),
+    ] {
+        if !(v.is_finite() && (0.0..1.5).contains(&v)) {
+            return Err((
+                k.into(),
+                format!("must be between 0 (off) and 1.5 (in l0), got {v}"),
+            ));
+        }
+    }
     non_negative("pressure.monaghan_eps_neg", p.monaghan_eps_neg)?;
     non_negative("pressure.monaghan_eps_pos", p.monaghan_eps_pos)?;
     if !(1..=12).contains(&p.monaghan_power) {

@@ -342,11 +342,12 @@ impl Simulation {
     /// Step 3b: collisions of particles closer than the collision distance (at r*).
     fn collide(&mut self, dt: f64) {
         let pp = &self.scenario.pressure;
-        if pp.collision_distance <= 0.0 {
+        if pp.collision_distance <= 0.0 && pp.wall_collision_distance <= 0.0 {
             return;
         }
         let model = Collision {
             distance: pp.collision_distance * self.radii.l0,
+            wall_distance: pp.wall_collision_distance * self.radii.l0,
             restitution: pp.collision_restitution,
         };
         let nf = self.particles.n_fluid();
