@@ -39,7 +39,8 @@ pub fn contact_angle_half_deg(
     let z_max = liquid.iter().map(|p| p.z).fold(f64::MIN, f64::max);
     let a = contact_radius(liquid, wall_top_z, l0)?;
     let h = z_max - wall_top_z;
-    Some((2.0 * (h / a).atan()).to_degrees())
+    // Nothing above the plate (the liquid ran off its edge): no angle, not a negative one.
+    (h > 0.0).then(|| (2.0 * (h / a).atan()).to_degrees())
 }
 
 /// The largest connected group of points (link distance `link`): the drop without its
@@ -217,9 +218,11 @@ pub fn contact_angles(
     let body = main_body(liquid, 1.5 * l0);
     let pos: Vec<Vec3> = body.iter().map(|&i| liquid[i]).collect();
     // A drop whose lowest particle is more than one spacing above the first liquid layer
-    // (which sits l0 above the wall's centres) has left the plate: it has no contact angle.
+    // (which sits l0 above the wall's centres) has left the plate, and one whose highest is
+    // not above the wall's centres has run off its edge: neither has a contact angle.
     let z_min = pos.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
-    if pos.is_empty() || z_min > wall_top_z + 2.0 * l0 {
+    let z_max = pos.iter().map(|p| p.z).fold(f64::NEG_INFINITY, f64::max);
+    if pos.is_empty() || z_min > wall_top_z + 2.0 * l0 || z_max <= wall_top_z {
         return ContactAngles::default();
     }
     let surf: Vec<Vec3> = body

@@ -386,7 +386,7 @@ count = [60, 60]
 /// A drop that has left the plate has no contact angle: the 90° lattice cap on its plate is
 /// measured by all three methods (θ/2 within 2° of its geometric angle 92.7°, see above:
 /// cos θ_eff = (R cos 90° − l0/2) / (R + l0/2) with R = 1 mm), the same cap lifted
-/// by three spacings by none.
+/// by three spacings by none, nor the same cap fallen below the plate.
 #[test]
 fn a_drop_off_the_plate_has_no_contact_angle() {
     use nureru::measure::contact_angles;
@@ -413,6 +413,14 @@ fn a_drop_off_the_plate_has_no_contact_angle() {
         .collect();
     let off = contact_angles(&lifted, &surface, wall_top, l0);
     assert_eq!(off, Default::default(), "lifted drop measured: {off:?}");
+    // Run off the plate's edge and fallen below it (the last frames of a drop that jumped):
+    // no angle either, where θ/2 used to come out negative.
+    let fallen: Vec<_> = pos
+        .iter()
+        .map(|p| p - nureru::particles::Vec3::new(0.0, 0.0, 30.0 * l0))
+        .collect();
+    let below = contact_angles(&fallen, &surface, wall_top, l0);
+    assert_eq!(below, Default::default(), "fallen drop measured: {below:?}");
     // One particle sunk between the wall particles (0.3 l0 above their centres, as seen in
     // runs) does not change the contact radius: the first layer is still the layer on the
     // wall, not the band just above that one particle.
