@@ -2,27 +2,15 @@
 //! normal push F^surf·n^in (times l0, as a pressure, γ = 1, l0 = 1) of the surface particles
 //! at the poles and at the equator against the analytic mean curvature γκ.
 //! `cargo run --release --example ellipsoid`
-use nureru::kernel::LatticeConstants;
 use nureru::models::surface_tension::classify::Classifier;
-use nureru::models::surface_tension::kondo2007::PotentialConstants;
-use nureru::models::surface_tension::natsume2022::{Energies, NatsumeForce};
-use nureru::operators::Cloud;
-use nureru::particles::{Kind, Vec3};
+use nureru::models::surface_tension::natsume2022::static_liquid_forces;
+use nureru::particles::Vec3;
+use nureru::scenario::wetting::WettingSpec;
 
 fn main() {
     let l0 = 1.0;
-    let pc = PotentialConstants::compute(l0, 3.1);
-    let cl = Classifier {
-        l0,
-        re_st: 3.1,
-        alpha0: pc.alpha0,
-        eta: 0.2,
-        beta1: 0.2,
-        beta2: 0.8,
-        marrone_h: 1.05,
-        r_wn: 3.1,
-        r_pin: 3.1,
-    };
+    // The default `[wetting]` detection parameters (r_e^st = 3.1 l0, η = 0.2, ...).
+    let cl = Classifier::from_spec(&WettingSpec::default(), l0);
     for smooth in [true, false] {
         for q in [1.0, 1.1, 1.2, 1.3, 0.8] {
             let a = 10.0 * f64::powf(q, -1.0 / 3.0);
@@ -39,36 +27,7 @@ fn main() {
                     }
                 }
             }
-            let kind = vec![Kind::Fluid; pos.len()];
-            let cloud = Cloud {
-                pos: &pos,
-                kind: &kind,
-            };
-            let lists = |re: f64| -> Vec<Vec<u32>> {
-                (0..pos.len())
-                    .map(|i| {
-                        (0..pos.len() as u32)
-                            .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
-                            .collect()
-                    })
-                    .collect()
-            };
-            let (all, near) = (lists(3.1), lists(2.1));
-            let grad = LatticeConstants::compute(l0, 2.1);
-            let locals = cl.classify_all(pos.len(), |i| &all[i], |i| &near[i], &cloud, &grad);
-            let model = NatsumeForce {
-                classifier: cl,
-                energies: Energies {
-                    gamma_l: 1.0,
-                    gamma_s: 0.0,
-                    gamma_sl: 0.0,
-                },
-                k: 1.0 / (l0 * (pc.t_n - pc.t_e)),
-                k_cal: 1.0,
-                heaviside_width: 0.75,
-                smooth_curvature: smooth,
-            };
-            let (f, _) = model.surface_forces(&locals, |i| &all[i], &cloud);
+            let (f, locals) = static_liquid_forces(&pos, &cl, smooth);
             let (mut pole, mut eq, mut np, mut ne, mut tot, mut nt) = (0.0, 0.0, 0, 0, 0.0, 0);
             let mut sq = 0.0;
             for i in 0..pos.len() {

@@ -72,17 +72,7 @@ pub fn from_scenario(
             w.re_st * l0,
         ))],
         "natsume" => {
-            let classifier = Classifier {
-                l0,
-                re_st: w.re_st * l0,
-                alpha0: f64::NAN,
-                eta: w.eta,
-                beta1: w.beta1,
-                beta2: w.beta2,
-                marrone_h: w.marrone_h * l0,
-                r_wn: w.r_wn * l0,
-                r_pin: w.r_pin * l0,
-            };
+            let classifier = Classifier::from_spec(w, l0);
             let energies = natsume2022::Energies {
                 gamma_l: res.gamma_l,
                 gamma_s: res.gamma_s,

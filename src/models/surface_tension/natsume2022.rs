@@ -194,12 +194,30 @@ pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f6
             }
         }
     }
+    let (f, locals) = static_liquid_forces(&pos, &cl, smooth_curvature);
+    let r_eq = (3.0 * pos.len() as f64 / (4.0 * std::f64::consts::PI)).cbrt();
+    let push: f64 = (0..pos.len())
+        .filter(|&i| locals[i].class.is_surface())
+        .map(|i| f[i].dot(&locals[i].n_in()))
+        .sum();
+    let p_eff = push / (4.0 * std::f64::consts::PI * r_eq * r_eq);
+    2.0 / (r_eq * p_eff)
+}
+
+/// Eq. (37)'s force on a static cloud of liquid points `pos` (no solid, spacing
+/// `classifier.l0`, lists by brute force) with γ_l = 1 and no calibration (k_cal = 1), and
+/// the classification it came from: what [`calibration_factor`] measures on the lattice
+/// sphere, and what `examples/ellipsoid.rs` looks at on spheroids.
+pub fn static_liquid_forces(
+    pos: &[Vec3],
+    classifier: &Classifier,
+    smooth_curvature: bool,
+) -> (Vec<Vec3>, Vec<Local>) {
+    let cl = *classifier;
+    let l0 = cl.l0;
     let kind = vec![Kind::Fluid; pos.len()];
-    let c = Cloud {
-        pos: &pos,
-        kind: &kind,
-    };
-    let grad = LatticeConstants::compute(l0, 2.1);
+    let c = Cloud { pos, kind: &kind };
+    let grad = LatticeConstants::compute(l0, 2.1 * l0);
     let lists = |re: f64| -> Vec<Vec<u32>> {
         (0..pos.len())
             .into_par_iter()
@@ -210,8 +228,9 @@ pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f6
             })
             .collect()
     };
-    let (all, near) = (lists(cl.re_st.max(3.1)), lists(2.1));
+    let (all, near) = (lists(cl.re_st.max(3.1 * l0)), lists(2.1 * l0));
     let locals = cl.classify_all(pos.len(), |i| &all[i], |i| &near[i], &c, &grad);
+    let pc = PotentialConstants::compute(l0, cl.re_st);
     let model = NatsumeForce {
         classifier: cl,
         energies: Energies {
@@ -219,21 +238,11 @@ pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f6
             gamma_s: 0.0,
             gamma_sl: 0.0,
         },
-        k: 1.0
-            / (l0 * {
-                let pc = PotentialConstants::compute(l0, cl.re_st);
-                pc.t_n - pc.t_e
-            }),
+        k: 1.0 / (l0 * (pc.t_n - pc.t_e)),
         k_cal: 1.0,
         heaviside_width: 0.75,
         smooth_curvature,
     };
     let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);
-    let r_eq = (3.0 * pos.len() as f64 / (4.0 * std::f64::consts::PI)).cbrt();
-    let push: f64 = (0..pos.len())
-        .filter(|&i| locals[i].class.is_surface())
-        .map(|i| f[i].dot(&locals[i].n_in()))
-        .sum();
-    let p_eff = push / (4.0 * std::f64::consts::PI * r_eq * r_eq);
-    2.0 / (r_eq * p_eff)
+    (f, locals)
 }
