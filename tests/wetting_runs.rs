@@ -59,7 +59,7 @@ fn glass_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.4° (fit 31.4°; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.4-36.5° (fit 31.4°; 36.5° with the 0.9 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
 fn nylon_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("nylon-coarse");
 }
