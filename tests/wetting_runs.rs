@@ -59,7 +59,7 @@ fn glass_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.4-36.5° (fit 31.4°; 36.5° with the 0.9 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.5° (36.4° with the former 0.8 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
 fn nylon_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("nylon-coarse");
 }
@@ -208,7 +208,7 @@ fn full_pinning_holds_inner_particles_and_predictor_pinning_does_not() {
 /// √(0.8² − ½) = 0.37 l0 above the top layer) let one through the plate until the run blew
 /// up at step 1,117. With `pressure.wall_collision_distance` = 0.9 l0 no particle comes
 /// closer to the top wall layer than √(0.9² − ½) = 0.56 l0 less what one pressure
-/// correction moves it, and the drop's kinetic energy stays within what it can release.
+/// correction moves it (asserted: ≥ 0.5 l0 over 1,500 steps; measured 0.558 l0).
 #[test]
 fn a_hydrophilic_kondo_drop_stays_above_the_wall() {
     use nureru::particles::Kind;
