@@ -55,6 +55,10 @@ pub struct Sample {
     /// over the same surface energy: a force that derives from the surface energy could not
     /// exceed the energy the drop loses, ~0 for a drop that starts round.
     pub work_over_surface: f64,
+    /// Kinetic energy the predictor, the collisions and the pressure correction have added so
+    /// far ([`crate::step::StepStats::kinetic_gain_j`]), over the same surface energy: which
+    /// stage feeds the spurious currents and which takes the energy out.
+    pub stage_gain_over_surface: [f64; 3],
     /// Standard deviation / mean of the surface particles' distances from the centre.
     pub radius_spread: f64,
     /// Largest / smallest eigenvalue of the liquid's inertia tensor about its centre (1 for
@@ -163,10 +167,13 @@ pub fn free_drop(
     let (mut sum, mut count) = (0.0, 0usize);
     let surface_energy = gamma * 4.0 * std::f64::consts::PI * r_eq * r_eq;
     let mut series = Vec::new();
-    let mut work = 0.0;
+    let (mut work, mut gain) = (0.0, [0.0; 3]);
     for step in 0..steps {
         let st = sim.step().map_err(FreeDropError::Sim)?;
         work += st.surface_work_j.0 + st.surface_work_j.1;
+        for (g, d) in gain.iter_mut().zip(st.kinetic_gain_j) {
+            *g += d;
+        }
         bar.inc(1);
         if every > 0 && (step + 1) % every == 0 {
             let (radius_spread, _, _, anisotropy) = shape(&sim, l0);
@@ -176,6 +183,7 @@ pub fn free_drop(
                 speed_rms_max: speeds(&sim),
                 kinetic_over_surface: per_surface(sim.kinetic_energy()),
                 work_over_surface: per_surface(work),
+                stage_gain_over_surface: gain.map(per_surface),
                 radius_spread,
                 anisotropy,
             });

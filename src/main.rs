@@ -187,11 +187,14 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             let d = nureru::calibrate::free_drop(sc, average_from, every.unwrap_or(0), true)?;
             if !d.series.is_empty() {
                 println!(
-                    "   step  rms [m/s]  max [m/s]  KE/(γA)  work/(γA)  spread [%]  anisotropy"
+                    "   step  rms [m/s]  max [m/s]  KE/(γA)  work/(γA)  spread [%]  anisotropy  \
+                     predictor  collisions  correction"
                 );
                 for s in &d.series {
+                    let [pred, coll, corr] = s.stage_gain_over_surface;
                     println!(
-                        "{:7}  {:9.4}  {:9.4}  {:7.4}  {:9.4}  {:10.2}  {:10.3}",
+                        "{:7}  {:9.4}  {:9.4}  {:7.4}  {:9.4}  {:10.2}  {:10.3}  {pred:9.4}  \
+                         {coll:10.4}  {corr:10.4}",
                         s.step,
                         s.speed_rms_max.0,
                         s.speed_rms_max.1,

@@ -59,6 +59,37 @@ fn still_box_without_gravity_stays_still() {
     assert!((n_first - 1.0).abs() < 0.01, "interior n/n0 = {n_first}");
 }
 
+/// The kinetic energy each stage adds (`StepStats::kinetic_gain_j`) sums to the step's change
+/// of kinetic energy, and in a tank under gravity the predictor's gain is what the pressure
+/// correction takes back: hydrostatic balance is the projection's work.
+#[test]
+fn stage_energy_gains_add_up_to_the_kinetic_energy_change() {
+    let sc = tank_scenario(-9.81, 1e-4, 100);
+    let mut sim = Simulation::new(sc).expect("geometry");
+    let ke0 = sim.kinetic_energy();
+    let mut gain = [0.0f64; 3];
+    for _ in 0..100 {
+        let st = sim.step().expect("step");
+        assert_eq!(st.removed, 0);
+        for (g, d) in gain.iter_mut().zip(st.kinetic_gain_j) {
+            *g += d;
+        }
+    }
+    let change = sim.kinetic_energy() - ke0;
+    let total: f64 = gain.iter().sum();
+    println!("gains {gain:?} J, sum {total:e} J, kinetic energy change {change:e} J");
+    assert!(
+        (total - change).abs() <= 1e-9 * gain[0].abs(),
+        "stages {total:e} J vs change {change:e} J"
+    );
+    assert!(gain[0] > 0.0 && gain[2] < 0.0, "{gain:?}");
+    assert!(
+        change.abs() < 0.01 * gain[0],
+        "the box should stay near rest: change {change:e} J, predictor {:e} J",
+        gain[0]
+    );
+}
+
 /// Positions and pressures (by persistent id) after `steps` steps on a pool of `threads`.
 fn state_after(threads: usize, steps: u64) -> Vec<(u32, [u64; 4])> {
     let pool = rayon::ThreadPoolBuilder::new()

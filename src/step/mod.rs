@@ -187,7 +187,7 @@ impl Simulation {
         self.surface_accelerations();
         st.surface_ms = ms(ts);
         st.surface_work_j = self.surface_work(dt);
-        self.predict(dt);
+        let [predicted, collided] = self.predict(dt);
         let n_star = self.number_density_now();
         let dirichlet = self.dirichlet_flags(&n_star);
         st.explicit_ms = ms(t);
@@ -219,7 +219,8 @@ impl Simulation {
 
         // 6. Correction, 8. diagnostics.
         let t = Instant::now();
-        self.correct(dt);
+        let corrected = self.correct(dt);
+        st.kinetic_gain_j = [predicted, collided, corrected];
         self.record_fields(&n_star, &dirichlet);
         if let Err(e) = self.check_state(dt) {
             self.particles.pos[..nf].copy_from_slice(&saved.0);
@@ -308,7 +309,8 @@ impl Simulation {
 
     /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`; pinned
     /// inner particles get the wall's velocity (0, fixed plate) instead (V-pred, METHOD A12).
-    fn predict(&mut self, dt: f64) {
+    /// Returns the kinetic energy the predictor and the collisions added [J].
+    fn predict(&mut self, dt: f64) -> [f64; 2] {
         let nf = self.particles.n_fluid();
         let nu = self.liquid.viscosity / self.liquid.density;
         let (c, nl, lap, g) = (self.cloud(), &self.nl, &self.radii.lap, self.gravity);
@@ -323,12 +325,14 @@ impl Simulation {
                 vel[i] + (ko::laplacian_vec(i, nl.all(i), &c, vel, lap) * nu + g + acc[i]) * dt
             })
             .collect();
+        let m = self.liquid.density * self.radii.l0.powi(3);
+        let gain = 0.5 * m * reduce::sum(nf, |i| u_star[i].norm_squared() - vel[i].norm_squared());
         let p = &mut self.particles;
         p.vel[..nf].copy_from_slice(&u_star);
         for (x, u) in p.pos[..nf].iter_mut().zip(&u_star) {
             *x += u * dt;
         }
-        self.collide(dt);
+        [gain, self.collide(dt)]
     }
 
     /// The flags of the fluid particles held at the wall's velocity through the whole step
@@ -339,11 +343,12 @@ impl Simulation {
         (self.scenario.wetting.pinning == "full").then_some(&self.surface.pinned[..])
     }
 
-    /// Step 3b: collisions of particles closer than the collision distance (at r*).
-    fn collide(&mut self, dt: f64) {
+    /// Step 3b: collisions of particles closer than the collision distance (at r*); returns
+    /// the kinetic energy they added [J] (≤ 0 for restitution ≤ 1).
+    fn collide(&mut self, dt: f64) -> f64 {
         let pp = &self.scenario.pressure;
         if pp.collision_distance <= 0.0 && pp.wall_collision_distance <= 0.0 {
-            return;
+            return 0.0;
         }
         let model = Collision {
             distance: pp.collision_distance * self.radii.l0,
@@ -361,11 +366,25 @@ impl Simulation {
                 model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind)
             })
             .collect();
+        self.apply_velocity_change(&du, dt)
+    }
+
+    /// `u += du`, `r += dt du` for every fluid particle; returns the kinetic energy added [J].
+    fn apply_velocity_change(&mut self, du: &[Vec3], dt: f64) -> f64 {
+        let nf = self.particles.n_fluid();
+        let m = self.liquid.density * self.radii.l0.powi(3);
+        let vel = &self.particles.vel;
+        let gain = 0.5
+            * m
+            * reduce::sum(nf, |i| {
+                (vel[i] + du[i]).norm_squared() - vel[i].norm_squared()
+            });
         let p = &mut self.particles;
-        for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(&du) {
+        for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(du) {
             *v += d;
             *x += d * dt;
         }
+        gain
     }
 
     /// Step 4: Dirichlet flags (I3) of every listed particle at r*.
@@ -490,8 +509,9 @@ impl Simulation {
         }
     }
 
-    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (I2), `r^{k+1} = r* + dt (u^{k+1} − u*)`.
-    fn correct(&mut self, dt: f64) {
+    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (I2), `r^{k+1} = r* + dt (u^{k+1} − u*)`;
+    /// returns the kinetic energy the correction added [J].
+    fn correct(&mut self, dt: f64) -> f64 {
         let nf = self.particles.n_fluid();
         let pp = &self.scenario.pressure;
         let r = &self.radii;
@@ -523,11 +543,7 @@ impl Simulation {
                 ) * (-dt / rho)
             })
             .collect();
-        let p = &mut self.particles;
-        for ((v, x), d) in p.vel[..nf].iter_mut().zip(&mut p.pos[..nf]).zip(&du) {
-            *v += d;
-            *x += d * dt;
-        }
+        self.apply_velocity_change(&du, dt)
     }
 
     fn record_fields(&mut self, n_star: &[f64], dirichlet: &[bool]) {

@@ -54,6 +54,11 @@ pub struct StepStats {
     /// the projection made divergence-free). Not the kinetic energy the predictor alone
     /// adds: most of a surface force is a gradient that the projection removes again.
     pub surface_work_j: (f64, f64),
+    /// Kinetic energy [J] the step's stages added to the liquid: the explicit predictor
+    /// (viscosity, gravity, surface force, pinning), the collisions, the pressure
+    /// correction. Their sum is the step's change of kinetic energy (less what removed
+    /// particles carried); which stage feeds a spurious current shows here.
+    pub kinetic_gain_j: [f64; 3],
 }
 
 impl StepStats {
