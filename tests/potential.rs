@@ -102,7 +102,8 @@ fn kondo_force_on_a_flat_surface() {
 }
 
 /// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
-/// water at l0 = 0.1 mm) and an unknown model or pinning mode is refused with its key.
+/// water at l0 = 0.1 mm) and an unknown model or pinning mode, or a force spread below l0,
+/// is refused with its key.
 #[test]
 fn wetting_scenarios_check_the_capillary_limit() {
     use nureru::scenario::Scenario;
@@ -123,6 +124,15 @@ fn wetting_scenarios_check_the_capillary_limit() {
     assert_eq!(err.key(), Some("wetting.pinning"));
     assert_eq!(err.line(), Some(11));
     assert!(err.to_string().contains("predictor, full"), "{err}");
+    // A force spread below one spacing is refused with its key and line.
+    let bad = text("natsume", 1e-5).replace(
+        "contact_angle_deg = 90.0\n",
+        "young_angle_deg = 90.0\nforce_spread = 0.5\n",
+    );
+    let err = Scenario::from_toml(&bad, "w").expect_err("force spread below l0");
+    assert_eq!(err.key(), Some("wetting.force_spread"));
+    assert_eq!(err.line(), Some(11));
+    assert!(err.to_string().contains("0.5"), "{err}");
     let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
     let lim = nureru::stability::limits(&sc, 1e-3);
     let cap = lim

@@ -117,6 +117,7 @@ fn flat_layer_is_neutral_and_only_its_top_layer_is_surface() {
         k_cal: 1.0,
         heaviside_width: 0.75,
         smooth_curvature: true,
+        spread_radius: 0.0,
     };
     let c = Cloud {
         pos: &pos,

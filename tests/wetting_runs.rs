@@ -163,6 +163,45 @@ fn free_drop_stays_round() {
     );
 }
 
+/// `wetting.force_spread = 2.1`: eq. (37)'s force shared with the liquid neighbours within
+/// 2.1 l0, so the pressure balances it where it has unknowns. On the free drop the surface
+/// force then does 0.02× the drop's surface energy γA in work over 2,000 steps instead of
+/// 0.72× (on the surface particle alone, the paper; a force that derives from the surface
+/// energy could do no more than the little a round lattice drop releases), and the drop keeps
+/// its Laplace pressure (ratio 1.054) and stays round (spread 4.63 %; 6.44 % without).
+#[test]
+fn a_spread_surface_force_stops_pumping_the_free_drop() {
+    let set = ["wetting.force_spread=2.1".to_string()];
+    let sc = reference_scenario(10.0, 2000, &set).unwrap();
+    let d = free_drop(sc, 500, 2000, false).expect("stable");
+    let end = d.series.last().expect("a sample at step 2000");
+    println!(
+        "work {:.4} γA, KE {:.4} γA, stages {:?}; core {:.1} Pa vs {:.1} Pa; spread {:.2} %",
+        end.work_over_surface,
+        end.kinetic_over_surface,
+        end.stage_gain_over_surface,
+        d.core_pressure,
+        d.laplace,
+        100.0 * d.radius_spread
+    );
+    assert!(
+        end.work_over_surface.abs() <= 0.1,
+        "surface-force work {:.3} γA",
+        end.work_over_surface
+    );
+    assert!(
+        (d.core_pressure / d.laplace - 1.0).abs() <= 0.10,
+        "core pressure {:.1} Pa vs {:.1} Pa",
+        d.core_pressure,
+        d.laplace
+    );
+    assert!(
+        d.radius_spread <= 0.05,
+        "radius spread {:.2} %",
+        100.0 * d.radius_spread
+    );
+}
+
 /// METHOD A12's two readings of "velocity = 0" for inner particles. With V-pin
 /// (`wetting.pinning = "full"`) every particle pinned in a step ends it exactly where it
 /// started and at rest; with V-pred (the default) only its predicted velocity is the

@@ -84,6 +84,7 @@ pub fn from_scenario(
                 w.calibrate.then_some(w.calibration_relaxed),
                 w.heaviside_width,
                 w.smooth_curvature,
+                w.force_spread * l0,
             ))]
         }
         _ => Vec::new(),

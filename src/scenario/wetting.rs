@@ -63,6 +63,11 @@ pub struct WettingSpec {
     /// neighbours (a deviation from the paper that removes the lattice noise of the
     /// per-particle `<sin φ>`; false = the literal eq. 37).
     pub smooth_curvature: bool,
+    /// Spread eq. (37)'s force of each surface particle over its liquid neighbours within
+    /// this radius [l0] (kernel-weighted, total kept; pinned inner particles take none), so
+    /// that particles with a PPE unknown carry part of it and the pressure balances it (a
+    /// deviation; 0 = on the surface particle alone, as in the paper). `natsume` only.
+    pub force_spread: f64,
 }
 
 impl Default for WettingSpec {
@@ -84,6 +89,7 @@ impl Default for WettingSpec {
             calibrate: true,
             calibration_relaxed: crate::calibrate::RELAXED_FACTOR,
             smooth_curvature: true,
+            force_spread: 0.0,
         }
     }
 }
@@ -241,6 +247,15 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             format!(
                 "must be in [0, {r_max}] l0 (0 = no pinning), got {}",
                 w.r_pin
+            ),
+        ));
+    }
+    if !(w.force_spread == 0.0 || (w.force_spread >= 1.0 && w.force_spread <= r_max)) {
+        return Err((
+            "wetting.force_spread".into(),
+            format!(
+                "must be 0 (off) or in [1, {r_max}] l0, got {}",
+                w.force_spread
             ),
         ));
     }

@@ -60,6 +60,10 @@ pub struct NatsumeForce {
     pub heaviside_width: f64,
     /// Average the curvature factor of eq. (37) over the free-surface neighbours.
     pub smooth_curvature: bool,
+    /// Radius [m] over which eq. (37)'s force is spread onto the liquid neighbours
+    /// ([`ishii_sugii2012::spread_over_layer`]); 0 keeps it on the surface particle (the
+    /// paper).
+    pub spread_radius: f64,
 }
 
 impl NatsumeForce {
@@ -70,6 +74,7 @@ impl NatsumeForce {
         calibrate: Option<f64>,
         dx: f64,
         smooth_curvature: bool,
+        spread_radius: f64,
     ) -> Self {
         let l0 = classifier.l0;
         let pc = PotentialConstants::compute(l0, classifier.re_st);
@@ -86,6 +91,7 @@ impl NatsumeForce {
             k_cal,
             heaviside_width: dx,
             smooth_curvature,
+            spread_radius,
         }
     }
 
@@ -148,7 +154,17 @@ impl SurfaceForce for NatsumeForce {
             &ctx.cloud,
             &ctx.radii.grad,
         );
-        let (f, clamped) = self.surface_forces(&locals, |i| nl.all(i), &ctx.cloud);
+        let (mut f, clamped) = self.surface_forces(&locals, |i| nl.all(i), &ctx.cloud);
+        if self.spread_radius > 0.0 {
+            // Pinned inner particles get the wall's velocity: a share on them would be lost.
+            f = ishii_sugii2012::spread_over_layer(
+                &f,
+                |j| !locals[j].pinned,
+                |i| nl.all(i),
+                ctx.cloud.pos,
+                self.spread_radius,
+            );
+        }
         for (a, f) in acc.iter_mut().zip(&f) {
             *a += f / ctx.rho;
         }
@@ -242,6 +258,7 @@ pub fn static_liquid_forces(
         k_cal: 1.0,
         heaviside_width: 0.75,
         smooth_curvature,
+        spread_radius: 0.0,
     };
     let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);
     (f, locals)
