@@ -344,7 +344,7 @@ impl Simulation {
     }
 
     /// Step 3b: collisions of particles closer than the collision distance (at r*); returns
-    /// the kinetic energy they added [J] (≤ 0 for restitution ≤ 1).
+    /// the kinetic energy they added [J] (negative where they take it out).
     fn collide(&mut self, dt: f64) -> f64 {
         let pp = &self.scenario.pressure;
         if pp.collision_distance <= 0.0 && pp.wall_collision_distance <= 0.0 {
