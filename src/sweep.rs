@@ -42,6 +42,10 @@ pub struct SweepArgs {
     /// Replace nureru's files in an existing --out directory.
     #[arg(long)]
     pub force: bool,
+    /// Override a value of every case's scenario, e.g. --set wetting.force_spread=2.1
+    /// (repeatable; each case's scenario.toml records it).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
 }
 
 /// One finished case.
@@ -114,6 +118,12 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     {
         bail!("--models: unknown model `{m}`; known: natsume, kondo");
     }
+    // A bad --set stops the sweep before anything is written.
+    if let Some(&theta) = args.angles.first() {
+        for m in &args.models {
+            case_scenario(m, theta, l0, args.end_time, &args.set)?;
+        }
+    }
     let dir = crate::io::outdir::prepare_output_dir(
         args.out.as_deref(),
         Path::new("runs"),
@@ -144,7 +154,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
                 while let Some((k, (model, theta))) =
                     queue.lock().map(|mut q| q.next()).ok().flatten()
                 {
-                    let r = run_case(&dir, model, *theta, l0, args.end_time);
+                    let r = run_case(&dir, model, *theta, (l0, args.end_time), &args.set);
                     bar.inc(1);
                     bar.set_message(format!("{model} {theta}°"));
                     if let Ok(mut d) = done.lock() {
@@ -163,10 +173,28 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     Ok((dir, cases))
 }
 
-fn run_case(dir: &Path, model: &str, theta: f64, l0: f64, end: f64) -> Result<Case> {
+/// Name and scenario of one case, with the sweep's `--set` overrides.
+fn case_scenario(
+    model: &str,
+    theta: f64,
+    l0: f64,
+    end: f64,
+    set: &[String],
+) -> Result<(String, Scenario)> {
     let text = scenario_text(model, theta, l0, end);
     let name = format!("{model}-{theta:03.0}");
-    let sc = Scenario::from_toml(&text, &format!("{name}.toml"))?;
+    let sc = Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), set)?;
+    Ok((name, sc))
+}
+
+fn run_case(
+    dir: &Path,
+    model: &str,
+    theta: f64,
+    (l0, end): (f64, f64),
+    set: &[String],
+) -> Result<Case> {
+    let (name, sc) = case_scenario(model, theta, l0, end, set)?;
     let opts = RunOptions::quiet_into(dir.join(&name));
     let out = run::run(sc, &opts).with_context(|| format!("sweep case {name}"))?;
     let m = &out.summary.measurements;
@@ -303,4 +331,30 @@ pub fn markdown(cases: &[Case]) -> String {
         s.push('\n');
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A bad `--set` names its key and stops the sweep before the output directory exists.
+    #[test]
+    fn a_bad_override_stops_the_sweep_before_writing() {
+        let out = std::env::temp_dir().join(format!("nureru-sweep-set-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let args = SweepArgs {
+            l0: None,
+            coarse: true,
+            angles: vec![30.0],
+            models: vec!["natsume".into()],
+            jobs: 1,
+            end_time: 0.01,
+            out: Some(out.clone()),
+            force: false,
+            set: vec!["wetting.force_spread=0.5".into()],
+        };
+        let e = run_sweep(&args).expect_err("force_spread below l0");
+        assert!(format!("{e:#}").contains("wetting.force_spread"), "{e:#}");
+        assert!(!out.exists(), "{} was created", out.display());
+    }
 }
