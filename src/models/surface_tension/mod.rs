@@ -1,8 +1,10 @@
 //! Surface-tension models (METHOD §5, §7): the inter-particle potential of Kondo et al.
 //! (2007) and its lattice constants, the surface-tension free-surface detection and wetting
-//! classification, the Ishii–Sugii (2012) force and the proposed `natsume` wetting model.
+//! classification, the Ishii–Sugii (2012) force, the proposed `natsume` wetting model, and a static
+//! virtual-work test of which contact angle a model's forces hold a drop at.
 
 pub mod classify;
 pub mod ishii_sugii2012;
 pub mod kondo2007;
 pub mod natsume2022;
+pub mod virtual_work;

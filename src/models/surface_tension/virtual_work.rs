@@ -1,0 +1,229 @@
+//! Static virtual-work test of a wetting model: which contact angle does its force field
+//! *want* on a lattice drop, before any dynamics (no time step, pressure, pinning or noise)?
+//!
+//! A lattice spherical cap of angle θ (the volume of METHOD §10.1's hemisphere, R = 10 l0,
+//! standing on the wall plane) sits on a flat plate (1 wall + 3 dummy layers). The
+//! volume-preserving spreading mode `x → (s x, s y, z / s²)` about the wall plane (half-way
+//! between the wall's top layer and the first liquid layer) has the velocity field
+//! `v = (x, y, −2 z)`, which is divergence-free: a pressure does no work on it. For a
+//! continuous cap, the surface energy γ_l (A_lg − cos θ_Y A_sl) (Young, METHOD eq. 5) gives
+//! `dA_sl/ds = 2π a²` and `dA_lg/ds = ∫ (3 n_z² − 1) dA = 2π a² cos θ` at s = 1, so the
+//! virtual work of the surface forces is
+//!
+//! `Q = −dE/ds = 2π a² γ_l (cos θ_Y − cos θ)`:
+//!
+//! negative below θ_Y (the drop wants to retract), positive above it (spread), zero at the
+//! Young angle. [`CapOnPlate::spreading_work`] measures `Q / (2π a² γ_l)` for a model's force
+//! field; its sign change over θ ([`preferred_angle`]) is the angle the model's forces hold a
+//! drop at, to compare with θ_Y. `examples/cap_work.rs` prints the whole table.
+
+use super::classify::{Classifier, Local};
+use super::kondo2007::KondoForce;
+use super::natsume2022::{Energies, NatsumeForce};
+use crate::kernel::LatticeConstants;
+use crate::models::kitazaki_hata1972::{find, gamma_sl, synthetic_dispersive_solid};
+use crate::operators::Cloud;
+use crate::particles::{Kind, Vec3};
+use crate::scenario::wetting::WettingSpec;
+use rayon::prelude::*;
+
+/// Volume of the reference drop, the hemisphere of radius 10 l0 [l0³].
+pub const DROP_VOLUME: f64 = 2.0 / 3.0 * std::f64::consts::PI * 1000.0;
+
+/// `Q / (2π a² γ_l)` of a continuous cap of angle `theta_deg` on a solid of Young angle
+/// `young_deg`: cos θ_Y − cos θ.
+pub fn exact_spreading_work(theta_deg: f64, young_deg: f64) -> f64 {
+    young_deg.to_radians().cos() - theta_deg.to_radians().cos()
+}
+
+/// The angle where `Q` changes from negative to positive between two samples (θ, Q) in
+/// increasing θ, by linear interpolation: a stable equilibrium of the forces. The first one
+/// found, or `None` if Q keeps its sign.
+pub fn preferred_angle(samples: &[(f64, f64)]) -> Option<f64> {
+    samples.windows(2).find_map(|w| {
+        let ((t0, q0), (t1, q1)) = (w[0], w[1]);
+        (q0 < 0.0 && q1 >= 0.0).then(|| t0 + (t1 - t0) * q0 / (q0 - q1))
+    })
+}
+
+/// A static lattice cap on a plate, l0 = 1, with its neighbour lists and classification.
+pub struct CapOnPlate {
+    /// Liquid positions first (`n_fluid` of them), then the plate.
+    pub pos: Vec<Vec3>,
+    /// Kinds, in the order of `pos`.
+    pub kind: Vec<Kind>,
+    /// Number of liquid particles.
+    pub n_fluid: usize,
+    /// Base radius a of the cap: the outermost first-layer particle's distance from the axis
+    /// plus half a spacing [l0].
+    pub base_radius: f64,
+    all: Vec<Vec<u32>>,
+    locals: Vec<Local>,
+    classifier: Classifier,
+}
+
+/// Lattice points k ≥ 0 inside the cap of angle `theta_deg` and volume [`DROP_VOLUME`]
+/// standing on the wall plane z = −½ (centre at z = −½ − R cos θ): each point is the centre
+/// of an l0³ cell, so the count is the volume. (METHOD §7.5 puts the base plane at k = 0,
+/// which adds half a layer: 22 % more particles at 30°.)
+pub fn lattice_cap(theta_deg: f64) -> Vec<Vec3> {
+    let t = theta_deg.to_radians();
+    let shape = std::f64::consts::PI / 3.0 * (2.0 + t.cos()) * (1.0 - t.cos()).powi(2);
+    let rc = (DROP_VOLUME / shape).cbrt();
+    let centre = Vec3::new(0.0, 0.0, -0.5 - rc * t.cos());
+    let n = rc.ceil() as i64 + 1;
+    let top = (centre.z + rc).ceil() as i64;
+    let mut pos = Vec::new();
+    for k in 0..=top {
+        for j in -n..=n {
+            for i in -n..=n {
+                let p = Vec3::new(i as f64, j as f64, k as f64);
+                if (p - centre).norm() < rc {
+                    pos.push(p);
+                }
+            }
+        }
+    }
+    pos
+}
+
+impl CapOnPlate {
+    /// The cap of angle `theta_deg` on a plate reaching 6 l0 beyond its base, classified with
+    /// the detection parameters of `spec` (lengths in l0).
+    pub fn new(theta_deg: f64, spec: &WettingSpec) -> Self {
+        let liquid = lattice_cap(theta_deg);
+        let base_radius = liquid
+            .iter()
+            .filter(|p| p.z == 0.0)
+            .map(|p| p.x.hypot(p.y))
+            .fold(0.0, f64::max)
+            + 0.5;
+        let n_fluid = liquid.len();
+        let (mut pos, mut kind) = (liquid, vec![Kind::Fluid; n_fluid]);
+        let half = (base_radius + 6.0).ceil() as i64;
+        for k in 1..=4 {
+            let layer = if k == 1 { Kind::Wall } else { Kind::Dummy };
+            for j in -half..=half {
+                for i in -half..=half {
+                    pos.push(Vec3::new(i as f64, j as f64, -(k as f64)));
+                    kind.push(layer);
+                }
+            }
+        }
+        let classifier = Classifier::from_spec(spec, 1.0);
+        let lists = |re: f64| -> Vec<Vec<u32>> {
+            (0..n_fluid)
+                .into_par_iter()
+                .map(|i| {
+                    (0..pos.len() as u32)
+                        .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
+                        .collect()
+                })
+                .collect()
+        };
+        let all = lists(classifier.re_st.max(3.1));
+        let near = lists(2.1);
+        let grad = LatticeConstants::compute(1.0, 2.1);
+        let cloud = Cloud {
+            pos: &pos,
+            kind: &kind,
+        };
+        let locals = classifier.classify_all(n_fluid, |i| &all[i], |i| &near[i], &cloud, &grad);
+        Self {
+            pos,
+            kind,
+            n_fluid,
+            base_radius,
+            all,
+            locals,
+            classifier,
+        }
+    }
+
+    fn cloud(&self) -> Cloud<'_> {
+        Cloud {
+            pos: &self.pos,
+            kind: &self.kind,
+        }
+    }
+
+    /// Forces [γ_l l0] of the `natsume` model with γ_l = 1 on the synthetic dispersive solid
+    /// of Young angle `young_deg` (METHOD §12.6, with water's dispersion share), the
+    /// Heaviside width and curvature switch of `spec`, scaled by the static lattice-sphere
+    /// calibration only (`calibration_relaxed` is a dynamic factor; a common scale does not
+    /// move the preferred angle). Not spread (`force_spread` is ignored).
+    pub fn natsume_forces(&self, spec: &WettingSpec, young_deg: f64) -> Vec<Vec3> {
+        let water = find("water")
+            .expect("water is in the built-in library")
+            .energy;
+        let solid = synthetic_dispersive_solid(young_deg, &water);
+        let gl = water.total();
+        let energies = Energies {
+            gamma_l: 1.0,
+            gamma_s: solid.total() / gl,
+            gamma_sl: gamma_sl(&solid, &water) / gl,
+        };
+        let model = NatsumeForce::new(
+            self.classifier,
+            energies,
+            Some(1.0),
+            spec.heaviside_width,
+            spec.smooth_curvature,
+            0.0,
+        );
+        // F^surf [N/m³] times V0 = l0³ = 1.
+        model
+            .surface_forces(&self.locals, |i| &self.all[i], &self.cloud())
+            .0
+    }
+
+    /// Forces [γ_l l0] of the `kondo` baseline (γ_l = 1, prescribed angle `young_deg`,
+    /// uncalibrated as in the runs) on every liquid particle.
+    pub fn kondo_forces(&self, young_deg: f64) -> Vec<Vec3> {
+        let model = KondoForce::new(1.0, young_deg, 1.0, self.classifier.re_st);
+        let c = self.cloud();
+        (0..self.n_fluid)
+            .map(|i| model.force(i, &self.all[i], &c))
+            .collect()
+    }
+
+    /// `Q / (2π a² γ_l)` of `forces` [γ_l l0] (one per liquid particle) for the spreading
+    /// mode v = (x, y, −2 (z + ½)).
+    pub fn spreading_work(&self, forces: &[Vec3]) -> f64 {
+        let q: f64 = forces
+            .iter()
+            .zip(&self.pos)
+            .map(|(f, p)| f.dot(&Vec3::new(p.x, p.y, -2.0 * (p.z + 0.5))))
+            .sum();
+        q / (2.0 * std::f64::consts::PI * self.base_radius.powi(2))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lattice_caps_keep_the_drop_volume() {
+        for theta in [30.0, 90.0, 150.0] {
+            let n = lattice_cap(theta).len() as f64;
+            assert!(
+                (n / DROP_VOLUME - 1.0).abs() < 0.02,
+                "{theta}: {n} particles"
+            );
+        }
+    }
+
+    #[test]
+    fn the_preferred_angle_is_the_stable_sign_change() {
+        let q = |t: f64| exact_spreading_work(t, 70.0);
+        let samples: Vec<(f64, f64)> = (2..=16)
+            .map(|k| (10.0 * k as f64, q(10.0 * k as f64)))
+            .collect();
+        let found = preferred_angle(&samples).expect("a sign change");
+        // Linear interpolation of cos between 70° and 70° exactly.
+        assert!((found - 70.0).abs() < 1e-9, "{found}");
+        // Q > 0 everywhere (a solid that wets completely): no equilibrium.
+        assert_eq!(preferred_angle(&[(20.0, 0.1), (30.0, 0.2)]), None);
+    }
+}
