@@ -8,7 +8,7 @@
 //! the `[wetting]` table that change the force (`heaviside_width`, `smooth_curvature`,
 //! `r_wn`, `re_st`, ...).
 use nureru::models::surface_tension::virtual_work::{
-    CapOnPlate, exact_spreading_work, preferred_angle,
+    CapOnPlate, REFERENCE_RADIUS, cap_angles, exact_spreading_work, preferred_angle,
 };
 use nureru::scenario::wetting::WettingSpec;
 
@@ -32,8 +32,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!();
     let mut columns = vec![Vec::new(); youngs.len()];
-    for theta in (2..=16).map(|k| 10.0 * k as f64) {
-        let cap = CapOnPlate::new(theta, &spec);
+    for theta in cap_angles() {
+        let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
         print!("{theta:5.0}");
         for (col, &y) in columns.iter_mut().zip(&youngs) {
             let f = match model.as_str() {

@@ -1,8 +1,12 @@
 //! `nureru sweep`: the paper's Fig. 7 in one command (METHOD §10.1, §12.6). For each Young
 //! angle θ it builds the purely dispersive synthetic solid of METHOD §12.6, runs the 4.1 drop
 //! with each wetting model to equilibrium, and writes `sweep.csv`, `sweep.md` and `sweep.png`
-//! (measured against theoretical angle, both models, the y = x line).
+//! (measured against theoretical angle, both models, the y = x line). Each case also gets the
+//! angle its model's forces hold a static lattice cap at
+//! ([`crate::models::surface_tension::virtual_work`]), so that the table separates what the
+//! force model asks for from what the dynamics make of it.
 
+use crate::models::surface_tension::virtual_work;
 use crate::plot::{SweepPoint, sweep_plot};
 use crate::run::{self, RunOptions};
 use crate::scenario::Scenario;
@@ -70,6 +74,9 @@ pub struct Case {
     /// Peak kinetic energy and the surface force's work, each over the energy the drop can
     /// release ([`crate::run::energy`]; NaN without a budget).
     pub energy_ratios: (f64, f64),
+    /// The angle the model's forces hold a static lattice cap of the drop's volume at
+    /// ([`virtual_work::preferred_angles`]) [degrees]; NaN when they hold none in 20–160°.
+    pub static_angle: f64,
 }
 
 impl Case {
@@ -139,6 +146,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
         indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} cases, {elapsed} ({msg})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
+    let statics = static_angles(&args.models, &args.angles, l0, args.end_time, &args.set)?;
     let queue = Mutex::new(todo.iter().enumerate());
     let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());
     // Several runs at once already keep the cores busy: their PPE solves stay on one
@@ -168,9 +176,51 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     bar.finish_and_clear();
     let mut done = done.into_inner().unwrap_or_default();
     done.sort_by_key(|d| d.0);
-    let cases: Vec<Case> = done.into_iter().map(|(_, r)| r).collect::<Result<_>>()?;
+    let mut cases: Vec<Case> = done.into_iter().map(|(_, r)| r).collect::<Result<_>>()?;
+    for (c, s) in cases.iter_mut().zip(statics) {
+        c.static_angle = s.unwrap_or(f64::NAN);
+    }
     write_outputs(&dir, &cases)?;
     Ok((dir, cases))
+}
+
+/// The static preferred angle of every (model, angle) case, in the order of the cases: the
+/// drop's radius in l0 and each model's `[wetting]` table (with the `--set` overrides) as
+/// the case's scenario has them; for `kondo` the prescribed angle.
+fn static_angles(
+    models: &[String],
+    angles: &[f64],
+    l0: f64,
+    end: f64,
+    set: &[String],
+) -> Result<Vec<Option<f64>>> {
+    let mut out = Vec::new();
+    for m in models {
+        let Some(&first) = angles.first() else {
+            continue;
+        };
+        let spec = case_scenario(m, first, l0, end, set)?.1.wetting;
+        let model = if m == "kondo" {
+            virtual_work::Model::Kondo
+        } else {
+            virtual_work::Model::Natsume
+        };
+        let forced: Vec<f64> = angles
+            .iter()
+            .map(|&t| spec.contact_angle_deg.unwrap_or(t))
+            .collect();
+        let spec = crate::scenario::wetting::WettingSpec {
+            contact_angle_deg: None,
+            ..spec
+        };
+        out.extend(virtual_work::preferred_angles(
+            model,
+            &forced,
+            1e-3 / l0,
+            &spec,
+        ));
+    }
+    Ok(out)
 }
 
 /// Name and scenario of one case, with the sweep's `--set` overrides.
@@ -215,6 +265,7 @@ fn run_case(
             .map_or((f64::NAN, f64::NAN), |e| {
                 (e.kinetic_peak_ratio, e.surface_work_ratio)
             }),
+        static_angle: f64::NAN,
     })
 }
 
@@ -244,12 +295,12 @@ pub fn errors(cases: &[Case], model: &str) -> Option<(f64, f64)> {
 
 fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
     let mut csv = String::from(
-        "model,young_angle_deg,contact_angle_half_deg,contact_angle_fit_deg,contact_angle_volume_deg,rel_error_half,steps,wall_s\n",
+        "model,young_angle_deg,contact_angle_half_deg,contact_angle_fit_deg,contact_angle_volume_deg,rel_error_half,steps,wall_s,static_angle_deg\n",
     );
     for c in cases {
         writeln!(
             csv,
-            "{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
             c.model,
             c.young,
             c.half,
@@ -257,12 +308,13 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
             c.volume,
             c.rel_error_half(),
             c.steps,
-            c.wall_s
+            c.wall_s,
+            c.static_angle
         )?;
     }
     crate::io::write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
     crate::io::write_atomic(&dir.join("sweep.md"), markdown(cases).as_bytes())?;
-    let pts: Vec<SweepPoint> = cases
+    let mut pts: Vec<SweepPoint> = cases
         .iter()
         .map(|c| SweepPoint {
             // Diverged cases are their own series: their angle is the last one measured.
@@ -275,6 +327,11 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
             measured_deg: c.half,
         })
         .collect();
+    pts.extend(cases.iter().map(|c| SweepPoint {
+        model: format!("{} (static cap forces)", c.model),
+        young_deg: c.young,
+        measured_deg: c.static_angle,
+    }));
     sweep_plot(&pts, &dir.join("sweep.png"))?;
     Ok(())
 }
@@ -282,14 +339,19 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
 /// The Markdown table of `sweep.md`.
 pub fn markdown(cases: &[Case]) -> String {
     let mut s = String::from(
-        "| model | θ Young [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status | peak KE / releasable | surface work / releasable |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        "| model | θ Young [°] | static θ [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status | peak KE / releasable | surface work / releasable |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for c in cases {
         let _ = writeln!(
             s,
-            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:+.1} % | {} | {} | {:.2} | {:.1} |",
+            "| {} | {:.1} | {} | {:.1} | {:.1} | {:.1} | {:+.1} % | {} | {} | {:.2} | {:.1} |",
             c.model,
             c.young,
+            if c.static_angle.is_finite() {
+                format!("{:.1}", c.static_angle)
+            } else {
+                "none".into()
+            },
             c.half,
             c.fit,
             c.volume,
@@ -300,6 +362,9 @@ pub fn markdown(cases: &[Case]) -> String {
             c.energy_ratios.1
         );
     }
+    s += "\nStatic θ: the angle the model's forces hold a static lattice cap of the drop's volume \
+          at, before any dynamics (virtual work of the spreading mode, \
+          models::surface_tension::virtual_work; `none`: not within 20–160°).\n";
     s += "\nEnergy columns: the peak kinetic energy and the surface force's total work, each over \
           the free energy the drop can release from its hemisphere (run::energy); a physical \
           model stays below 1 in both.\n";
@@ -356,5 +421,35 @@ mod tests {
         let e = run_sweep(&args).expect_err("force_spread below l0");
         assert!(format!("{e:#}").contains("wetting.force_spread"), "{e:#}");
         assert!(!out.exists(), "{} was created", out.display());
+    }
+
+    /// Every case gets its model's static angle, in case order, at the drop's resolution
+    /// (coarse, R = 6.7 l0: kondo 50.8° and 85.0° on the 60° and 90° solids, natsume 42.5° and
+    /// 47.6°, measured); a `wetting.contact_angle_deg` override is the angle the `kondo`
+    /// forces are built for.
+    #[test]
+    fn each_case_gets_its_models_static_angle() {
+        let models = vec!["kondo".to_string(), "natsume".to_string()];
+        let got = static_angles(&models, &[60.0, 90.0], 1.5e-4, 0.01, &[]).unwrap();
+        assert_eq!(got.len(), 4);
+        for (k, young) in [(0, 60.0), (1, 90.0)] {
+            let t = got[k].expect("kondo holds a coarse cap");
+            assert!((t - young).abs() <= 10.0, "kondo {young}: {t:.1}");
+        }
+        let forced = static_angles(
+            &models[..1],
+            &[60.0, 90.0],
+            1.5e-4,
+            0.01,
+            &["wetting.contact_angle_deg=90".into()],
+        )
+        .unwrap();
+        assert_eq!(forced[0], got[1]);
+        // natsume's own row, not kondo's.
+        assert!(
+            got[2].is_some_and(|t| (t - 42.5).abs() < 1.0),
+            "{:?}",
+            got[2]
+        );
     }
 }

@@ -2,16 +2,18 @@
 //! (`models::surface_tension::virtual_work`): which contact angle do their forces hold a drop
 //! at, before any dynamics? Against Young's equation, Q / (2π a² γ_l) = cos θ_Y − cos θ.
 
-use nureru::models::surface_tension::virtual_work::{CapOnPlate, preferred_angle};
+use nureru::models::surface_tension::virtual_work::{
+    CapOnPlate, REFERENCE_RADIUS, cap_angles, preferred_angle,
+};
 use nureru::particles::Vec3;
 use nureru::scenario::wetting::WettingSpec;
 
 /// Caps of 20°, 30°, …, 160° on a plate, with the default detection parameters.
 fn caps() -> Vec<(f64, CapOnPlate)> {
     let spec = WettingSpec::default();
-    (2..=16)
-        .map(|k| 10.0 * k as f64)
-        .map(|t| (t, CapOnPlate::new(t, &spec)))
+    cap_angles()
+        .into_iter()
+        .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, &spec)))
         .collect()
 }
 
@@ -74,7 +76,7 @@ fn natsume_forces_pull_harder_on_a_more_wettable_solid() {
     // the ignored test above is that gap.
     let spec = WettingSpec::default();
     for theta in [60.0, 90.0] {
-        let cap = CapOnPlate::new(theta, &spec);
+        let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
         let b = young_sensitivity(
             cap.spreading_work(&cap.natsume_forces(&spec, 30.0)),
             cap.spreading_work(&cap.natsume_forces(&spec, 150.0)),

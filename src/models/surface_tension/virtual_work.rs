@@ -1,8 +1,8 @@
 //! Static virtual-work test of a wetting model: which contact angle does its force field
 //! *want* on a lattice drop, before any dynamics (no time step, pressure, pinning or noise)?
 //!
-//! A lattice spherical cap of angle θ (the volume of METHOD §10.1's hemisphere, R = 10 l0,
-//! standing on the wall plane) sits on a flat plate (1 wall + 3 dummy layers). The
+//! A lattice spherical cap of angle θ (the volume of a hemisphere of radius R, R = 10 l0 for
+//! METHOD §10.1's drop, standing on the wall plane) sits on a flat plate (1 wall + 3 dummy layers). The
 //! volume-preserving spreading mode `x → (s x, s y, z / s²)` about the wall plane (half-way
 //! between the wall's top layer and the first liquid layer) has the velocity field
 //! `v = (x, y, −2 z)`, which is divergence-free: a pressure does no work on it. For a
@@ -27,8 +27,13 @@ use crate::particles::{Kind, Vec3};
 use crate::scenario::wetting::WettingSpec;
 use rayon::prelude::*;
 
-/// Volume of the reference drop, the hemisphere of radius 10 l0 [l0³].
-pub const DROP_VOLUME: f64 = 2.0 / 3.0 * std::f64::consts::PI * 1000.0;
+/// Radius of METHOD §10.1's hemisphere at the paper's resolution [l0].
+pub const REFERENCE_RADIUS: f64 = 10.0;
+
+/// Cap angles the preferred angle is searched over: 20°, 30°, …, 160°.
+pub fn cap_angles() -> Vec<f64> {
+    (2..=16).map(|k| 10.0 * k as f64).collect()
+}
 
 /// `Q / (2π a² γ_l)` of a continuous cap of angle `theta_deg` on a solid of Young angle
 /// `young_deg`: cos θ_Y − cos θ.
@@ -62,14 +67,15 @@ pub struct CapOnPlate {
     classifier: Classifier,
 }
 
-/// Lattice points k ≥ 0 inside the cap of angle `theta_deg` and volume [`DROP_VOLUME`]
-/// standing on the wall plane z = −½ (centre at z = −½ − R cos θ): each point is the centre
+/// Lattice points k ≥ 0 inside the cap of angle `theta_deg` with the volume of a hemisphere
+/// of radius `radius` [l0], standing on the wall plane z = −½ (centre at z = −½ − R cos θ): each point is the centre
 /// of an l0³ cell, so the count is the volume. (METHOD §7.5 puts the base plane at k = 0,
 /// which adds half a layer: 22 % more particles at 30°.)
-pub fn lattice_cap(theta_deg: f64) -> Vec<Vec3> {
+pub fn lattice_cap(theta_deg: f64, radius: f64) -> Vec<Vec3> {
+    let volume = 2.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
     let t = theta_deg.to_radians();
     let shape = std::f64::consts::PI / 3.0 * (2.0 + t.cos()) * (1.0 - t.cos()).powi(2);
-    let rc = (DROP_VOLUME / shape).cbrt();
+    let rc = (volume / shape).cbrt();
     let centre = Vec3::new(0.0, 0.0, -0.5 - rc * t.cos());
     let n = rc.ceil() as i64 + 1;
     let top = (centre.z + rc).ceil() as i64;
@@ -88,10 +94,11 @@ pub fn lattice_cap(theta_deg: f64) -> Vec<Vec3> {
 }
 
 impl CapOnPlate {
-    /// The cap of angle `theta_deg` on a plate reaching 6 l0 beyond its base, classified with
-    /// the detection parameters of `spec` (lengths in l0).
-    pub fn new(theta_deg: f64, spec: &WettingSpec) -> Self {
-        let liquid = lattice_cap(theta_deg);
+    /// The cap of angle `theta_deg` (the volume of a hemisphere of radius `radius` [l0]) on a
+    /// plate reaching 6 l0 beyond its base, classified with the detection parameters of
+    /// `spec` (lengths in l0).
+    pub fn new(theta_deg: f64, radius: f64, spec: &WettingSpec) -> Self {
+        let liquid = lattice_cap(theta_deg, radius);
         let base_radius = liquid
             .iter()
             .filter(|p| p.z == 0.0)
@@ -199,18 +206,56 @@ impl CapOnPlate {
     }
 }
 
+/// Which model's forces [`preferred_angles`] evaluates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Model {
+    /// The proposed model ([`CapOnPlate::natsume_forces`]).
+    Natsume,
+    /// The Kondo baseline ([`CapOnPlate::kondo_forces`]).
+    Kondo,
+}
+
+/// The preferred angle of `model` on each solid angle of `youngs` [deg] (for `kondo` the
+/// prescribed angle), over caps of [`cap_angles`] with the volume of a hemisphere of
+/// `radius` [l0]; `None` where Q keeps its sign over 20–160°.
+pub fn preferred_angles(
+    model: Model,
+    youngs: &[f64],
+    radius: f64,
+    spec: &WettingSpec,
+) -> Vec<Option<f64>> {
+    let caps: Vec<(f64, CapOnPlate)> = cap_angles()
+        .into_iter()
+        .map(|t| (t, CapOnPlate::new(t, radius, spec)))
+        .collect();
+    youngs
+        .iter()
+        .map(|&y| {
+            let q: Vec<(f64, f64)> = caps
+                .iter()
+                .map(|(t, c)| {
+                    let f = match model {
+                        Model::Natsume => c.natsume_forces(spec, y),
+                        Model::Kondo => c.kondo_forces(y),
+                    };
+                    (*t, c.spreading_work(&f))
+                })
+                .collect();
+            preferred_angle(&q)
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn lattice_caps_keep_the_drop_volume() {
+        let volume = 2.0 / 3.0 * std::f64::consts::PI * 1000.0;
         for theta in [30.0, 90.0, 150.0] {
-            let n = lattice_cap(theta).len() as f64;
-            assert!(
-                (n / DROP_VOLUME - 1.0).abs() < 0.02,
-                "{theta}: {n} particles"
-            );
+            let n = lattice_cap(theta, REFERENCE_RADIUS).len() as f64;
+            assert!((n / volume - 1.0).abs() < 0.02, "{theta}: {n} particles");
         }
     }
 
