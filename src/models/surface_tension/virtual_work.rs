@@ -68,9 +68,9 @@ pub struct CapOnPlate {
 }
 
 /// Lattice points k ≥ 0 inside the cap of angle `theta_deg` with the volume of a hemisphere
-/// of radius `radius` [l0], standing on the wall plane z = −½ (centre at z = −½ − R cos θ): each point is the centre
-/// of an l0³ cell, so the count is the volume. (METHOD §7.5 puts the base plane at k = 0,
-/// which adds half a layer: 22 % more particles at 30°.)
+/// of radius `radius` [l0], standing on the wall plane z = −½ (centre at z = −½ − R cos θ).
+/// Each point is the centre of an l0³ cell, so the count is the volume. (METHOD §7.5 puts
+/// the base plane at k = 0, which adds half a layer: 22 % more particles at 30°.)
 pub fn lattice_cap(theta_deg: f64, radius: f64) -> Vec<Vec3> {
     let volume = 2.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
     let t = theta_deg.to_radians();
@@ -266,7 +266,7 @@ mod tests {
             .map(|k| (10.0 * k as f64, q(10.0 * k as f64)))
             .collect();
         let found = preferred_angle(&samples).expect("a sign change");
-        // Linear interpolation of cos between 70° and 70° exactly.
+        // 70° is a sample with Q = 0: the crossing is found exactly there.
         assert!((found - 70.0).abs() < 1e-9, "{found}");
         // Q > 0 everywhere (a solid that wets completely): no equilibrium.
         assert_eq!(preferred_angle(&[(20.0, 0.1), (30.0, 0.2)]), None);
