@@ -195,3 +195,17 @@ impl Classifier {
             .collect()
     }
 }
+
+/// Neighbours of each of the first `n_query` points among all of `pos` within `re` (≤, self
+/// excluded), by brute force, O(n_query · pos.len()): for the static lattice clouds of the
+/// calibration and the diagnostics, not for runs.
+pub fn brute_force_lists(pos: &[Vec3], n_query: usize, re: f64) -> Vec<Vec<u32>> {
+    (0..n_query)
+        .into_par_iter()
+        .map(|i| {
+            (0..pos.len() as u32)
+                .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
+                .collect()
+        })
+        .collect()
+}

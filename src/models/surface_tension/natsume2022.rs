@@ -11,14 +11,13 @@
 //! once on the reference lattice sphere by [`calibration_factor`], never per scenario, and
 //! multiplied by the relaxed-drop factor of [`crate::calibrate`].
 
-use super::classify::{Classifier, Local, WetClass};
+use super::classify::{Classifier, Local, WetClass, brute_force_lists};
 use super::ishii_sugii2012;
 use super::kondo2007::PotentialConstants;
 use crate::kernel::LatticeConstants;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
-use rayon::prelude::*;
 
 /// Approximate Heaviside of eq. (38) on x = α/α0 − Dx/2 (I8): 1 below −Dx/2, 0 above Dx/2.
 pub fn heaviside(alpha_ratio: f64, dx: f64) -> f64 {
@@ -234,16 +233,7 @@ pub fn static_liquid_forces(
     let kind = vec![Kind::Fluid; pos.len()];
     let c = Cloud { pos, kind: &kind };
     let grad = LatticeConstants::compute(l0, 2.1 * l0);
-    let lists = |re: f64| -> Vec<Vec<u32>> {
-        (0..pos.len())
-            .into_par_iter()
-            .map(|i| {
-                (0..pos.len() as u32)
-                    .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
-                    .collect()
-            })
-            .collect()
-    };
+    let lists = |re: f64| brute_force_lists(pos, pos.len(), re);
     let (all, near) = (lists(cl.re_st.max(3.1 * l0)), lists(2.1 * l0));
     let locals = cl.classify_all(pos.len(), |i| &all[i], |i| &near[i], &c, &grad);
     let pc = PotentialConstants::compute(l0, cl.re_st);

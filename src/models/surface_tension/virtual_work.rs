@@ -17,7 +17,7 @@
 //! field; its sign change over θ ([`preferred_angle`]) is the angle the model's forces hold a
 //! drop at, to compare with θ_Y. `examples/cap_work.rs` prints the whole table.
 
-use super::classify::{Classifier, Local};
+use super::classify::{Classifier, Local, brute_force_lists};
 use super::kondo2007::KondoForce;
 use super::natsume2022::{Energies, NatsumeForce};
 use crate::kernel::LatticeConstants;
@@ -25,7 +25,6 @@ use crate::models::kitazaki_hata1972::{find, gamma_sl, synthetic_dispersive_soli
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
 use crate::scenario::wetting::WettingSpec;
-use rayon::prelude::*;
 
 /// Radius of METHOD §10.1's hemisphere at the paper's resolution [l0].
 pub const REFERENCE_RADIUS: f64 = 10.0;
@@ -118,18 +117,8 @@ impl CapOnPlate {
             }
         }
         let classifier = Classifier::from_spec(spec, 1.0);
-        let lists = |re: f64| -> Vec<Vec<u32>> {
-            (0..n_fluid)
-                .into_par_iter()
-                .map(|i| {
-                    (0..pos.len() as u32)
-                        .filter(|&j| j as usize != i && (pos[j as usize] - pos[i]).norm() <= re)
-                        .collect()
-                })
-                .collect()
-        };
-        let all = lists(classifier.re_st.max(3.1));
-        let near = lists(2.1);
+        let all = brute_force_lists(&pos, n_fluid, classifier.re_st.max(3.1));
+        let near = brute_force_lists(&pos, n_fluid, 2.1);
         let grad = LatticeConstants::compute(1.0, 2.1);
         let cloud = Cloud {
             pos: &pos,
