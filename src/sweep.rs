@@ -162,7 +162,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
                 while let Some((k, (model, theta))) =
                     queue.lock().map(|mut q| q.next()).ok().flatten()
                 {
-                    let r = run_case(&dir, model, *theta, (l0, args.end_time), &args.set);
+                    let r = run_case(&dir, model, *theta, l0, args.end_time, &args.set);
                     bar.inc(1);
                     bar.set_message(format!("{model} {theta}°"));
                     if let Ok(mut d) = done.lock() {
@@ -209,10 +209,6 @@ fn static_angles(
             .iter()
             .map(|&t| spec.contact_angle_deg.unwrap_or(t))
             .collect();
-        let spec = crate::scenario::wetting::WettingSpec {
-            contact_angle_deg: None,
-            ..spec
-        };
         out.extend(virtual_work::preferred_angles(
             model,
             &forced,
@@ -241,7 +237,8 @@ fn run_case(
     dir: &Path,
     model: &str,
     theta: f64,
-    (l0, end): (f64, f64),
+    l0: f64,
+    end: f64,
     set: &[String],
 ) -> Result<Case> {
     let (name, sc) = case_scenario(model, theta, l0, end, set)?;

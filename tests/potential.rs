@@ -115,24 +115,22 @@ fn wetting_scenarios_check_the_capillary_limit() {
     let err = Scenario::from_toml(&text("potts", 1e-5), "w").expect_err("unknown model");
     assert_eq!(err.key(), Some("wetting.model"));
     assert_eq!(err.line(), Some(9));
-    // An unknown pinning mode (METHOD A12) is refused with its key and line.
-    let bad = text("natsume", 1e-5).replace(
-        "contact_angle_deg = 90.0\n",
-        "young_angle_deg = 90.0\npinning = \"glue\"\n",
-    );
-    let err = Scenario::from_toml(&bad, "w").expect_err("unknown pinning");
-    assert_eq!(err.key(), Some("wetting.pinning"));
-    assert_eq!(err.line(), Some(11));
-    assert!(err.to_string().contains("predictor, full"), "{err}");
-    // A force spread below one spacing is refused with its key and line.
-    let bad = text("natsume", 1e-5).replace(
-        "contact_angle_deg = 90.0\n",
-        "young_angle_deg = 90.0\nforce_spread = 0.5\n",
-    );
-    let err = Scenario::from_toml(&bad, "w").expect_err("force spread below l0");
-    assert_eq!(err.key(), Some("wetting.force_spread"));
-    assert_eq!(err.line(), Some(11));
-    assert!(err.to_string().contains("0.5"), "{err}");
+    // A natsume scenario with one bad `[wetting]` line (line 11) is refused with its key,
+    // its line and a message that says what is accepted.
+    let refused = |line: &str, key: &str, says: &str| {
+        let bad = text("natsume", 1e-5).replace(
+            "contact_angle_deg = 90.0\n",
+            &format!("young_angle_deg = 90.0\n{line}\n"),
+        );
+        let err = Scenario::from_toml(&bad, "w").expect_err(line);
+        assert_eq!(err.key(), Some(key));
+        assert_eq!(err.line(), Some(11));
+        assert!(err.to_string().contains(says), "{err}");
+    };
+    // An unknown pinning mode (METHOD A12).
+    refused("pinning = \"glue\"", "wetting.pinning", "predictor, full");
+    // A force spread below one spacing.
+    refused("force_spread = 0.5", "wetting.force_spread", "0.5");
     let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
     let lim = nureru::stability::limits(&sc, 1e-3);
     let cap = lim
