@@ -4,13 +4,161 @@
 //! angle 30–150°, next to the continuum value cos θ_Y − cos θ, and each column's preferred
 //! angle (where Q turns from negative to positive).
 //!
-//! `cargo run --release --example cap_work -- [natsume|kondo] [key=value ...]` with keys of
-//! the `[wetting]` table that change the force (`heaviside_width`, `smooth_curvature`,
+//! `cargo run --release --example cap_work -- [natsume|kondo|readings] [key=value ...]` with
+//! keys of the `[wetting]` table that change the force (`heaviside_width`, `smooth_curvature`,
 //! `r_wn`, `re_st`, ...).
+//!
+//! `readings` tries every reading of which neighbours the three potential forces of eqs.
+//! (30), (31) and (35) sum over (liquid, solid or both, for each of F^s, F^l and F^sl), with
+//! and without the wall-normal projection of eq. (32), and prints each one's preferred angles
+//! (METHOD A9 is `F^s:solid F^l:liquid F^sl:solid`, projected: the `natsume` model).
+use nureru::models::surface_tension::classify::{Local, WetClass};
+use nureru::models::surface_tension::natsume2022::{Energies, heaviside};
 use nureru::models::surface_tension::virtual_work::{
     CapOnPlate, REFERENCE_RADIUS, cap_angles, exact_spreading_work, preferred_angle,
+    synthetic_energies,
 };
+use nureru::particles::Vec3;
 use nureru::scenario::wetting::WettingSpec;
+
+/// Neighbours a potential force of eq. (31) sums over.
+#[derive(Clone, Copy)]
+enum Set {
+    Liquid,
+    Solid,
+    Both,
+}
+
+impl Set {
+    const ALL: [Set; 3] = [Set::Liquid, Set::Solid, Set::Both];
+
+    fn name(self) -> &'static str {
+        match self {
+            Set::Liquid => "liquid",
+            Set::Solid => "solid",
+            Set::Both => "both",
+        }
+    }
+
+    /// Σ g e_ij over the set (I4), from the classification's two sums.
+    fn sum(self, l: &Local) -> Vec3 {
+        match self {
+            Set::Liquid => l.s_l,
+            Set::Solid => l.s_w,
+            Set::Both => l.s_l + l.s_w,
+        }
+    }
+}
+
+/// One reading of eqs. (30)–(36): the sets of F^s, F^l and F^sl, and whether eq. (32) keeps
+/// only F^a's wall-normal part.
+#[derive(Clone, Copy)]
+struct Reading {
+    s: Set,
+    l: Set,
+    sl: Set,
+    projected: bool,
+}
+
+impl Reading {
+    /// F_i of eq. (36) for a wetting target (common scale K = 1), F^l for an outer particle.
+    fn force(&self, l: &Local, e: &Energies, alpha0: f64, dx: f64) -> Option<Vec3> {
+        match l.class {
+            WetClass::Target => {
+                let (f_s, f_l) = (self.s.sum(l) * e.gamma_s, self.l.sum(l) * e.gamma_l);
+                let f_sl = self.sl.sum(l) * e.gamma_sl;
+                let f_a = f_s + f_l - f_sl;
+                let f_an = if self.projected {
+                    l.n_wall * f_a.dot(&l.n_wall)
+                } else {
+                    f_a
+                };
+                let h = heaviside(l.alpha_ratio(alpha0), dx);
+                Some(f_an - (f_s - f_l - f_sl) * h)
+            }
+            WetClass::Outer => Some(l.s_l * e.gamma_l),
+            _ => None,
+        }
+    }
+}
+
+/// Preferred angles of every reading on solids of `youngs`, sorted by the largest miss.
+fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
+    let caps: Vec<(f64, CapOnPlate)> = cap_angles()
+        .into_iter()
+        .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, spec)))
+        .collect();
+    let mut rows = Vec::new();
+    for projected in [true, false] {
+        for s in Set::ALL {
+            for l in Set::ALL {
+                for sl in Set::ALL {
+                    let r = Reading {
+                        s,
+                        l,
+                        sl,
+                        projected,
+                    };
+                    let angles: Vec<Option<f64>> = youngs
+                        .iter()
+                        .map(|&y| {
+                            let e = synthetic_energies(y);
+                            let q: Vec<(f64, f64)> = caps
+                                .iter()
+                                .map(|(t, c)| {
+                                    let f = c.eq37_forces(
+                                        |loc| r.force(loc, &e, c.alpha0(), spec.heaviside_width),
+                                        spec.smooth_curvature,
+                                    );
+                                    (*t, c.spreading_work(&f))
+                                })
+                                .collect();
+                            preferred_angle(&q)
+                        })
+                        .collect();
+                    // A solid whose Q keeps its sign counts as a 90° miss.
+                    let miss = angles
+                        .iter()
+                        .zip(youngs)
+                        .map(|(a, y)| a.map_or(90.0, |a| (a - y).abs()))
+                        .fold(0.0, f64::max);
+                    rows.push((miss, r, angles));
+                }
+            }
+        }
+    }
+    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+    println!(
+        "preferred angle [deg] of each reading (eq. 37, Dx = {})",
+        spec.heaviside_width
+    );
+    print!("{:<40}", "F^s / F^l / F^sl over, eq. (32)");
+    for y in youngs {
+        print!(" θ_Y={y:<4}");
+    }
+    println!("  largest miss");
+    for (miss, r, angles) in rows {
+        let name = format!(
+            "{} / {} / {}, {}",
+            r.s.name(),
+            r.l.name(),
+            r.sl.name(),
+            if r.projected {
+                "normal part"
+            } else {
+                "whole F^a"
+            }
+        );
+        print!("{name:<40}");
+        for a in angles {
+            match a {
+                Some(a) => print!(" {a:8.1}"),
+                None => print!(" {:>8}", "none"),
+            }
+        }
+        println!("  {miss:6.1}");
+    }
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -25,6 +173,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let spec: WettingSpec = table.try_into()?;
     let youngs = [30.0, 60.0, 90.0, 120.0, 150.0];
+    if model == "readings" {
+        scan_readings(&spec, &youngs);
+        return Ok(());
+    }
     println!("{model}: Q / (2π a² γ_l) for caps of angle θ (rows) on solids of Young angle θ_Y");
     print!("    θ");
     for y in youngs {

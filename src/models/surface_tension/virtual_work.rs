@@ -18,6 +18,7 @@
 //! drop at, to compare with θ_Y. `examples/cap_work.rs` prints the whole table.
 
 use super::classify::{Classifier, Local, brute_force_lists};
+use super::ishii_sugii2012;
 use super::kondo2007::KondoForce;
 use super::natsume2022::{Energies, NatsumeForce};
 use crate::kernel::LatticeConstants;
@@ -149,28 +150,41 @@ impl CapOnPlate {
     /// calibration only (`calibration_relaxed` is a dynamic factor; a common scale does not
     /// move the preferred angle). Not spread (`force_spread` is ignored).
     pub fn natsume_forces(&self, spec: &WettingSpec, young_deg: f64) -> Vec<Vec3> {
-        let water = find("water")
-            .expect("water is in the built-in library")
-            .energy;
-        let solid = synthetic_dispersive_solid(young_deg, &water);
-        let gl = water.total();
-        let energies = Energies {
-            gamma_l: 1.0,
-            gamma_s: solid.total() / gl,
-            gamma_sl: gamma_sl(&solid, &water) / gl,
-        };
         let model = NatsumeForce::new(
             self.classifier,
-            energies,
+            synthetic_energies(young_deg),
             Some(1.0),
             spec.heaviside_width,
             spec.smooth_curvature,
             0.0,
         );
         // F^surf [N/m³] times V0 = l0³ = 1.
-        model
-            .surface_forces(&self.locals, |i| &self.all[i], &self.cloud())
-            .0
+        self.eq37_forces(|l| model.potential_force(l), spec.smooth_curvature)
+    }
+
+    /// Eq. (37) on the cap with F_i from `potential` (given each liquid particle's
+    /// classification; `None` for no force), the curvature factor smoothed or not: how
+    /// `examples/cap_work.rs` tries other readings of eqs. (30)–(36).
+    pub fn eq37_forces(
+        &self,
+        potential: impl Fn(&Local) -> Option<Vec3> + Sync,
+        smooth_curvature: bool,
+    ) -> Vec<Vec3> {
+        ishii_sugii2012::forces(
+            &self.locals,
+            |i| self.locals[i].n_in(),
+            |i| potential(&self.locals[i]),
+            |i| &self.all[i],
+            &self.cloud(),
+            (1.0, self.classifier.re_st),
+            smooth_curvature,
+        )
+        .0
+    }
+
+    /// α0 = |S_l|^flat of the classifier (l0 = 1), for α/α0 of eq. (39).
+    pub fn alpha0(&self) -> f64 {
+        self.classifier.alpha0
     }
 
     /// Forces [γ_l l0] of the `kondo` baseline (γ_l = 1, prescribed angle `young_deg`,
@@ -192,6 +206,21 @@ impl CapOnPlate {
             .map(|(f, p)| f.dot(&Vec3::new(p.x, p.y, -2.0 * (p.z + 0.5))))
             .sum();
         q / (2.0 * std::f64::consts::PI * self.base_radius.powi(2))
+    }
+}
+
+/// γ_l = 1, γ_s and γ_sl (in units of water's γ_l) of the synthetic dispersive solid of
+/// Young angle `young_deg` against water (METHOD §12.6, eq. 40).
+pub fn synthetic_energies(young_deg: f64) -> Energies {
+    let water = find("water")
+        .expect("water is in the built-in library")
+        .energy;
+    let solid = synthetic_dispersive_solid(young_deg, &water);
+    let gl = water.total();
+    Energies {
+        gamma_l: 1.0,
+        gamma_s: solid.total() / gl,
+        gamma_sl: gamma_sl(&solid, &water) / gl,
     }
 }
 
