@@ -46,8 +46,9 @@ pub struct SweepArgs {
     /// Replace nureru's files in an existing --out directory.
     #[arg(long)]
     pub force: bool,
-    /// Override a value of every case's scenario, e.g. --set wetting.force_spread=2.1
-    /// (repeatable; each case's scenario.toml records it).
+    /// Override a value of every case's scenario, e.g. --set pressure.gamma_tm=0.01
+    /// (repeatable; each case's scenario.toml records it). A key only one model reads, such
+    /// as wetting.force_spread, needs --models with that model alone.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 }
@@ -146,6 +147,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
         indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} cases, {elapsed} ({msg})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
+    bar.set_message("static cap forces, before the runs");
     let statics = static_angles(&args.models, &args.angles, l0, args.end_time, &args.set)?;
     let queue = Mutex::new(todo.iter().enumerate());
     let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());

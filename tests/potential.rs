@@ -102,8 +102,8 @@ fn kondo_force_on_a_flat_surface() {
 }
 
 /// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
-/// water at l0 = 0.1 mm) and an unknown model or pinning mode, or a force spread below l0,
-/// is refused with its key.
+/// water at l0 = 0.1 mm) and an unknown model or pinning mode, a force spread below l0, or a
+/// key the model does not read, is refused with its key.
 #[test]
 fn wetting_scenarios_check_the_capillary_limit() {
     use nureru::scenario::Scenario;
@@ -131,6 +131,39 @@ fn wetting_scenarios_check_the_capillary_limit() {
     refused("pinning = \"glue\"", "wetting.pinning", "predictor, full");
     // A force spread below one spacing.
     refused("force_spread = 0.5", "wetting.force_spread", "0.5");
+    // A setting the chosen model would ignore is refused, not dropped: a natsume key under
+    // kondo, kondo's prescribed angle under natsume, a [wetting] table without a model.
+    let ignored = |model: &str, line: &str, key: &str, says: &str| {
+        let bad = text(model, 1e-5).replace("contact_angle_deg = 90.0\n", &format!("{line}\n"));
+        let err = Scenario::from_toml(&bad, "w").expect_err(line);
+        assert_eq!(err.key(), Some(key), "{err}");
+        assert_eq!(err.line(), Some(10));
+        assert!(err.to_string().contains(says), "{err}");
+    };
+    ignored(
+        "kondo",
+        "heaviside_width = 0.864",
+        "wetting.heaviside_width",
+        "natsume",
+    );
+    ignored(
+        "natsume",
+        "contact_angle_deg = 60.0",
+        "wetting.contact_angle_deg",
+        "solid",
+    );
+    let no_model = text("kondo", 1e-5).replace("model = \"kondo\"\n", "");
+    let err = Scenario::from_toml(&no_model, "w").expect_err("no model");
+    assert_eq!(err.key(), Some("wetting.contact_angle_deg"), "{err}");
+    assert!(err.to_string().contains("no `model`"), "{err}");
+    // An explicit `model = "none"` switches the whole table off, whatever it holds.
+    Scenario::from_toml(&text("none", 1e-5), "w").expect("switched off");
+    // The same keys at their defaults (as a run's scenario.toml writes them) are accepted.
+    let at_default = text("kondo", 1e-5).replace(
+        "[[geometry]]",
+        "r_wn = 3.1\npinning = \"predictor\"\n[[geometry]]",
+    );
+    Scenario::from_toml(&at_default, "w").expect("defaults are no setting");
     let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
     let lim = nureru::stability::limits(&sc, 1e-3);
     let cap = lim

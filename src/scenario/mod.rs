@@ -433,6 +433,13 @@ impl Scenario {
         let sc: Scenario = toml::from_str(text).map_err(|e| error::from_toml(e, text, origin))?;
         let mut sc = sc;
         validate::validate(&sc).map_err(|(key, msg)| error::at_key(text, origin, &key, msg))?;
+        if let Some(key) = wetting::missing_model(text) {
+            let msg = "has no effect: [wetting] has no `model`, and the default is \"none\" (no \
+                       surface tension); set model = \"natsume\" or \"kondo\", or \"none\" to \
+                       switch the table off"
+                .to_string();
+            return Err(error::at_key(text, origin, &key, msg));
+        }
         sc.source = Some((origin.to_string(), text.to_string()));
         Ok(sc)
     }

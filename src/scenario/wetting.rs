@@ -206,6 +206,52 @@ impl Scenario {
     }
 }
 
+/// Keys of `[wetting]` the `kondo` model reads; every other one is `natsume`'s, except
+/// `contact_angle_deg`, which only `kondo` reads.
+const KONDO_KEYS: &[&str] = &[
+    "model",
+    "solid",
+    "young_angle_deg",
+    "contact_angle_deg",
+    "re_st",
+];
+
+/// Which model reads `key`, for the error message.
+fn uses(key: &str) -> &'static str {
+    match key {
+        "contact_angle_deg" => "only `kondo` prescribes an angle; `natsume`'s comes from the solid",
+        _ => "a `natsume` key",
+    }
+}
+
+/// The first key of `w` set to something other than its default that `w.model` does not
+/// read: a setting that would be silently ignored. A key written at its default (as in the
+/// `scenario.toml` a run writes) is accepted, and so is anything under an explicit
+/// `model = "none"`, which switches the whole table off (see [`missing_model`]).
+fn ignored_key(w: &WettingSpec) -> Option<String> {
+    let reads = |key: &str| match w.model.as_str() {
+        "kondo" => KONDO_KEYS.contains(&key),
+        "natsume" => key != "contact_angle_deg",
+        _ => true,
+    };
+    let set = toml::Table::try_from(w).ok()?;
+    let default = toml::Table::try_from(WettingSpec::default()).ok()?;
+    set.iter()
+        .find(|(k, v)| !reads(k) && default.get(k.as_str()) != Some(v))
+        .map(|(k, _)| k.clone())
+}
+
+/// A `[wetting]` table with keys but no `model` in the scenario's `text`: its first key
+/// (dotted), which would have no effect, since the default model is `none`.
+pub fn missing_model(text: &str) -> Option<String> {
+    let raw: toml::Table = toml::from_str(text).ok()?;
+    let w = raw.get("wetting")?.as_table()?;
+    if w.contains_key("model") {
+        return None;
+    }
+    w.keys().next().map(|k| format!("wetting.{k}"))
+}
+
 /// Value checks of `[wetting]` (the radii against `r_max` [l0], the largest list radius).
 pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
     let w = &sc.wetting;
@@ -213,6 +259,12 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
         return Err((
             "wetting.model".into(),
             format!("unknown model `{}`; known: {}", w.model, MODELS.join(", ")),
+        ));
+    }
+    if let Some(key) = ignored_key(w) {
+        return Err((
+            format!("wetting.{key}"),
+            format!("is not used by the `{}` model ({})", w.model, uses(&key)),
         ));
     }
     if w.model == "none" {
