@@ -283,3 +283,26 @@ fn a_hydrophilic_kondo_drop_stays_above_the_wall() {
         "a fluid particle came within {lowest:.3} l0 of the top wall layer"
     );
 }
+
+/// The Kondo drop given 60° on glass-coarse settles within ±8° of it once the Tanaka–Masunaga
+/// density term is left out of the rows next to the free surface
+/// (`pressure.gamma_tm_near_surface = false`; measured θ/2 57.6°). Their number density falls
+/// short of n0 because the surface truncates their neighbourhood, and with the term (the
+/// default, METHOD §4.4 as written) that deficit pulls the surface layer in and the same drop
+/// settles at 73.6°.
+#[test]
+fn kondo_drop_without_the_surface_density_term_holds_its_angle() {
+    let set = [
+        "wetting.model=\"kondo\"".into(),
+        "wetting.contact_angle_deg=60.0".into(),
+        "pressure.gamma_tm_near_surface=false".into(),
+    ];
+    let sc = builtin::load("glass-coarse", &set).unwrap();
+    let opts = RunOptions::quiet_into(temp_dir("kondo-60-surface"));
+    let out = run::run(sc, &opts).expect("run starts");
+    assert!(out.ok(), "{:?}", out.summary.message);
+    let _ = std::fs::remove_dir_all(&out.dir);
+    let theta = out.summary.measurements["contact_angle_half_deg"];
+    println!("kondo 60° without the surface density term: θ/2 = {theta:.1}°");
+    assert!((theta - 60.0).abs() <= 8.0, "θ/2 = {theta:.1}°");
+}

@@ -2,6 +2,11 @@
 //!
 //! `<lap P>_i − (ρα/dt²) P_i = (ρ/dt) <div u*>_i + γ_TM (ρ/dt²) (n0 − n_i^k)/n0`
 //!
+//! With `gamma_near_surface = false` the γ_TM term is left out of rows next to a Dirichlet
+//! liquid particle: their n^k falls short of n0 because the free surface truncates their
+//! neighbourhood, and the term would read that as expansion and pull the surface layer in (a
+//! deviation, off by default; see the README's Known problems, `kondo` baseline).
+//!
 //! Dirichlet particles (P = 0) are eliminated: no row, no column, but their weight stays on
 //! the diagonal of their neighbours' rows, so the matrix is symmetric positive definite
 //! (METHOD §4.4). Rows are divided by the Laplacian coefficient 2d/(λn0) for scaling.
@@ -9,6 +14,7 @@
 use super::csr::Csr;
 use crate::kernel::{LatticeConstants, weight};
 use crate::operators::Cloud;
+use crate::particles::Kind;
 use rayon::prelude::*;
 
 /// Marks a particle without a PPE row.
@@ -27,6 +33,9 @@ pub struct Source {
     pub alpha: f64,
     /// Relaxation γ_TM.
     pub gamma: f64,
+    /// Apply γ_TM on rows with a Dirichlet liquid neighbour too (false: those rows get the
+    /// divergence term only).
+    pub gamma_near_surface: bool,
     /// Reference number density n0 of the number-density radius.
     pub n0: f64,
 }
@@ -74,11 +83,14 @@ pub fn assemble<'a>(
                 cols.push(r as u32);
                 vals.push(0.0);
                 let mut diag = diag_extra;
+                let mut by_surface = false;
                 for &j in nbrs(r) {
                     let j = j as usize;
                     if !c.kind[j].carries_pressure() {
                         continue;
                     }
+                    // A liquid neighbour without a row is a Dirichlet (free-surface) one.
+                    by_surface |= row_of[j] == NO_ROW && c.kind[j] == Kind::Fluid;
                     let w = weight((c.pos[j] - c.pos[i]).norm(), lap.re);
                     if w == 0.0 {
                         continue;
@@ -91,8 +103,13 @@ pub fn assemble<'a>(
                 }
                 vals[start] = diag;
                 lens.push((cols.len() - start) as u32);
+                let gamma = if by_surface && !src.gamma_near_surface {
+                    0.0
+                } else {
+                    src.gamma
+                };
                 let s = src.rho / src.dt * row.div_u
-                    + src.gamma * src.rho / (src.dt * src.dt) * (src.n0 - row.n_k) / src.n0;
+                    + gamma * src.rho / (src.dt * src.dt) * (src.n0 - row.n_k) / src.n0;
                 rhs.push(-s / coef);
             }
             (lens, cols, vals, rhs)

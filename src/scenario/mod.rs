@@ -114,6 +114,10 @@ pub struct PressureParams {
     pub max_iterations: u32,
     /// Tanaka–Masunaga relaxation γ_TM (METHOD A21: 0.05).
     pub gamma_tm: f64,
+    /// Keep the γ_TM density-error term of eq. (L7) on rows with a free-surface (Dirichlet)
+    /// liquid neighbour, where n^k < n0 comes from the truncated neighbourhood rather than
+    /// from expansion (true: METHOD §4.4 as written; false leaves it out there).
+    pub gamma_tm_near_surface: bool,
     /// Quasi-compressibility α [1/Pa] (4.5e-10).
     pub compressibility: f64,
     /// Free-surface threshold β: n* < β n0 (0.97).
@@ -378,6 +382,7 @@ impl Default for PressureParams {
             tolerance: 1e-8,
             max_iterations: 2000,
             gamma_tm: 0.05,
+            gamma_tm_near_surface: true,
             compressibility: 4.5e-10,
             beta: 0.97,
             marrone: true,

@@ -483,6 +483,7 @@ impl Simulation {
             dt,
             alpha: pp.compressibility,
             gamma: pp.gamma_tm,
+            gamma_near_surface: pp.gamma_tm_near_surface,
             n0: r.nd.n0,
         };
         let slot_of = &self.slot_of;
