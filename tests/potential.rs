@@ -115,43 +115,28 @@ fn wetting_scenarios_check_the_capillary_limit() {
     let err = Scenario::from_toml(&text("potts", 1e-5), "w").expect_err("unknown model");
     assert_eq!(err.key(), Some("wetting.model"));
     assert_eq!(err.line(), Some(9));
-    // A natsume scenario with one bad `[wetting]` line (line 11) is refused with its key,
-    // its line and a message that says what is accepted.
-    let refused = |line: &str, key: &str, says: &str| {
-        let bad = text("natsume", 1e-5).replace(
-            "contact_angle_deg = 90.0\n",
-            &format!("young_angle_deg = 90.0\n{line}\n"),
-        );
-        let err = Scenario::from_toml(&bad, "w").expect_err(line);
-        assert_eq!(err.key(), Some(key));
-        assert_eq!(err.line(), Some(11));
+    // A scenario whose `contact_angle_deg` line (line 10) is replaced by `lines` is refused
+    // with the key of the last of them, its line and a message that says what is accepted.
+    let refused = |model: &str, lines: &str, key: &str, says: &str| {
+        let bad = text(model, 1e-5).replace("contact_angle_deg = 90.0\n", &format!("{lines}\n"));
+        let err = Scenario::from_toml(&bad, "w").expect_err(lines);
+        assert_eq!(err.key(), Some(key), "{err}");
+        assert_eq!(err.line(), Some(9 + lines.lines().count()));
         assert!(err.to_string().contains(says), "{err}");
     };
+    let natsume = |line: &str| format!("young_angle_deg = 90.0\n{line}");
     // An unknown pinning mode (METHOD A12).
-    refused("pinning = \"glue\"", "wetting.pinning", "predictor, full");
+    let glue = natsume("pinning = \"glue\"");
+    refused("natsume", &glue, "wetting.pinning", "predictor, full");
     // A force spread below one spacing.
-    refused("force_spread = 0.5", "wetting.force_spread", "0.5");
+    let spread = natsume("force_spread = 0.5");
+    refused("natsume", &spread, "wetting.force_spread", "0.5");
     // A setting the chosen model would ignore is refused, not dropped: a natsume key under
     // kondo, kondo's prescribed angle under natsume, a [wetting] table without a model.
-    let ignored = |model: &str, line: &str, key: &str, says: &str| {
-        let bad = text(model, 1e-5).replace("contact_angle_deg = 90.0\n", &format!("{line}\n"));
-        let err = Scenario::from_toml(&bad, "w").expect_err(line);
-        assert_eq!(err.key(), Some(key), "{err}");
-        assert_eq!(err.line(), Some(10));
-        assert!(err.to_string().contains(says), "{err}");
-    };
-    ignored(
-        "kondo",
-        "heaviside_width = 0.864",
-        "wetting.heaviside_width",
-        "natsume",
-    );
-    ignored(
-        "natsume",
-        "contact_angle_deg = 60.0",
-        "wetting.contact_angle_deg",
-        "solid",
-    );
+    let width = "heaviside_width = 0.864";
+    refused("kondo", width, "wetting.heaviside_width", "natsume");
+    let angle = "contact_angle_deg = 60.0";
+    refused("natsume", angle, "wetting.contact_angle_deg", "solid");
     let no_model = text("kondo", 1e-5).replace("model = \"kondo\"\n", "");
     let err = Scenario::from_toml(&no_model, "w").expect_err("no model");
     assert_eq!(err.key(), Some("wetting.contact_angle_deg"), "{err}");
