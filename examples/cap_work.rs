@@ -13,7 +13,7 @@
 //! and without the wall-normal projection of eq. (32), and prints each one's preferred angles
 //! (METHOD A9 is `F^s:solid F^l:liquid F^sl:solid`, projected: the `natsume` model).
 use nureru::models::surface_tension::classify::{Local, WetClass};
-use nureru::models::surface_tension::natsume2022::{Energies, heaviside};
+use nureru::models::surface_tension::natsume2022::{Energies, combine, heaviside};
 use nureru::models::surface_tension::virtual_work::{
     CapOnPlate, REFERENCE_RADIUS, cap_angles, exact_spreading_work, preferred_angle,
     synthetic_energies,
@@ -65,16 +65,13 @@ impl Reading {
     fn force(&self, l: &Local, e: &Energies, alpha0: f64, dx: f64) -> Option<Vec3> {
         match l.class {
             WetClass::Target => {
-                let (f_s, f_l) = (self.s.sum(l) * e.gamma_s, self.l.sum(l) * e.gamma_l);
-                let f_sl = self.sl.sum(l) * e.gamma_sl;
-                let f_a = f_s + f_l - f_sl;
-                let f_an = if self.projected {
-                    l.n_wall * f_a.dot(&l.n_wall)
-                } else {
-                    f_a
-                };
+                let f = [
+                    self.s.sum(l) * e.gamma_s,
+                    self.l.sum(l) * e.gamma_l,
+                    self.sl.sum(l) * e.gamma_sl,
+                ];
                 let h = heaviside(l.alpha_ratio(alpha0), dx);
-                Some(f_an - (f_s - f_l - f_sl) * h)
+                Some(combine(f, &l.n_wall, h, self.projected))
             }
             WetClass::Outer => Some(l.s_l * e.gamma_l),
             _ => None,

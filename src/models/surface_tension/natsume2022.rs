@@ -33,6 +33,21 @@ pub fn heaviside(alpha_ratio: f64, dx: f64) -> f64 {
     }
 }
 
+/// Eqs. (30), (32), (35) and (36): `F = F^an − H F^e` from the potential forces
+/// `[F^s, F^l, F^sl]` [N], the unit wall normal and the Heaviside value `h`. With `project`
+/// (the paper) F^an is F^a's wall-normal part; without it the whole F^a (a reading
+/// `examples/cap_work.rs` tries).
+pub fn combine([f_s, f_l, f_sl]: [Vec3; 3], n_wall: &Vec3, h: f64, project: bool) -> Vec3 {
+    let f_a = f_s + f_l - f_sl; // eq. (30)
+    let f_an = if project {
+        n_wall * f_a.dot(n_wall) // eq. (32)
+    } else {
+        f_a
+    };
+    let f_e = f_s - f_l - f_sl; // eq. (35)
+    f_an - f_e * h // eq. (36)
+}
+
 /// Surface free energies the model needs [N/m].
 #[derive(Debug, Clone, Copy)]
 pub struct Energies {
@@ -100,14 +115,11 @@ impl NatsumeForce {
         let f_s = loc.s_w * (self.k * e.gamma_s); // eq. (31), k = s
         let f_sl = loc.s_w * (self.k * e.gamma_sl); // eq. (31), k = sl
         let f_l = loc.s_l * (self.k * e.gamma_l); // eq. (31), k = l
-        let f_a = f_s + f_l - f_sl; // eq. (30)
-        let f_an = loc.n_wall * f_a.dot(&loc.n_wall); // eq. (32)
-        let f_e = f_s - f_l - f_sl; // eq. (35)
         let h = heaviside(
             loc.alpha_ratio(self.classifier.alpha0),
             self.heaviside_width,
         );
-        f_an - f_e * h // eq. (36)
+        combine([f_s, f_l, f_sl], &loc.n_wall, h, true)
     }
 
     /// F_i that enters eq. (37): eq. (36) for targets, F^l for outer particles, else none.
