@@ -141,6 +141,14 @@ fn wetting_scenarios_check_the_capillary_limit() {
     let err = Scenario::from_toml(&no_model, "w").expect_err("no model");
     assert_eq!(err.key(), Some("wetting.contact_angle_deg"), "{err}");
     assert!(err.to_string().contains("no `model`"), "{err}");
+    // With several keys, the one written first is named (not the alphabetical first).
+    let two = no_model.replace(
+        "contact_angle_deg = 90.0\n",
+        "young_angle_deg = 90.0\ncontact_angle_deg = 90.0\n",
+    );
+    let err = Scenario::from_toml(&two, "w").expect_err("no model");
+    assert_eq!(err.key(), Some("wetting.young_angle_deg"), "{err}");
+    assert_eq!(err.line(), Some(9), "{err}");
     // An explicit `model = "none"` switches the whole table off, whatever it holds.
     Scenario::from_toml(&text("none", 1e-5), "w").expect("switched off");
     // The same keys at their defaults (as a run's scenario.toml writes them) are accepted.

@@ -249,8 +249,15 @@ pub fn missing_model(text: &str) -> Option<String> {
     if w.contains_key("model") {
         return None;
     }
-    w.keys().next().map(|k| format!("wetting.{k}"))
+    // The key written first, so that the error points at the top of the table (the toml
+    // crate orders a table's keys alphabetically).
+    w.keys()
+        .map(|k| format!("wetting.{k}"))
+        .min_by_key(|k| super::error::line_of_key(text, k))
 }
+
+/// How the error on a key the chosen model ignores begins (`nureru sweep` recognises it).
+pub const IGNORED: &str = "is not used by the";
 
 /// Value checks of `[wetting]` (the radii against `r_max` [l0], the largest list radius).
 pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
@@ -264,7 +271,7 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
     if let Some(key) = ignored_key(w) {
         return Err((
             format!("wetting.{key}"),
-            format!("is not used by the `{}` model ({})", w.model, uses(&key)),
+            format!("{IGNORED} `{}` model ({})", w.model, uses(&key)),
         ));
     }
     if w.model == "none" {
