@@ -231,7 +231,19 @@ fn case_scenario(
 ) -> Result<(String, Scenario)> {
     let text = scenario_text(model, theta, l0, end);
     let name = format!("{model}-{theta:03.0}");
-    let sc = Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), set)?;
+    let sc =
+        Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), set).map_err(|e| {
+            let ignored = e.to_string().contains(crate::scenario::wetting::IGNORED);
+            let e = anyhow::Error::from(e);
+            if ignored {
+                e.context(format!(
+                    "--set names a key the `{model}` cases do not read: sweep the model \
+                     that reads it alone (--models)"
+                ))
+            } else {
+                e
+            }
+        })?;
     Ok((name, sc))
 }
 
@@ -401,7 +413,8 @@ pub fn markdown(cases: &[Case]) -> String {
 mod tests {
     use super::*;
 
-    /// A bad `--set` names its key and stops the sweep before the output directory exists.
+    /// A bad `--set` names its key and stops the sweep before the output directory exists;
+    /// a key one of the models ignores says how to sweep it.
     #[test]
     fn a_bad_override_stops_the_sweep_before_writing() {
         let out = std::env::temp_dir().join(format!("nureru-sweep-set-{}", std::process::id()));
@@ -419,6 +432,21 @@ mod tests {
         };
         let e = run_sweep(&args).expect_err("force_spread below l0");
         assert!(format!("{e:#}").contains("wetting.force_spread"), "{e:#}");
+        assert!(!out.exists(), "{} was created", out.display());
+        // A key only natsume reads, swept with both models: the error says to use --models.
+        let both = SweepArgs {
+            models: vec!["natsume".into(), "kondo".into()],
+            set: vec!["wetting.force_spread=2.1".into()],
+            ..args
+        };
+        let e = format!(
+            "{:#}",
+            run_sweep(&both).expect_err("kondo ignores force_spread")
+        );
+        assert!(
+            e.contains("wetting.force_spread") && e.contains("--models"),
+            "{e}"
+        );
         assert!(!out.exists(), "{} was created", out.display());
     }
 
