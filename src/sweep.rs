@@ -233,7 +233,11 @@ fn case_scenario(
     let name = format!("{model}-{theta:03.0}");
     let sc =
         Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), set).map_err(|e| {
-            let ignored = e.to_string().contains(crate::scenario::wetting::IGNORED);
+            // A valid key this model does not read (an unknown one is a parse error).
+            let ignored = matches!(e, crate::scenario::ScenarioError::Invalid { .. })
+                && e.key()
+                    .and_then(|k| k.strip_prefix("wetting."))
+                    .is_some_and(|k| !crate::scenario::wetting::model_reads(model, k));
             let e = anyhow::Error::from(e);
             if ignored {
                 e.context(format!(
@@ -428,26 +432,34 @@ mod tests {
             end_time: 0.01,
             out: Some(out.clone()),
             force: false,
-            set: vec!["wetting.force_spread=0.5".into()],
+            set: Vec::new(),
         };
-        let e = run_sweep(&args).expect_err("force_spread below l0");
-        assert!(format!("{e:#}").contains("wetting.force_spread"), "{e:#}");
-        assert!(!out.exists(), "{} was created", out.display());
-        // A key only natsume reads, swept with both models: the error says to use --models.
-        let both = SweepArgs {
-            models: vec!["natsume".into(), "kondo".into()],
-            set: vec!["wetting.force_spread=2.1".into()],
-            ..args
+        // The sweep's error for `models` and one `--set`; nothing may have been written.
+        let err = |models: &[&str], set: &str| {
+            let a = SweepArgs {
+                models: models.iter().map(|m| m.to_string()).collect(),
+                set: vec![set.into()],
+                ..args.clone()
+            };
+            let e = format!("{:#}", run_sweep(&a).expect_err(set));
+            assert!(!out.exists(), "{} was created", out.display());
+            e
         };
-        let e = format!(
-            "{:#}",
-            run_sweep(&both).expect_err("kondo ignores force_spread")
+        // A value the model reads but cannot take: its key, and no hint.
+        let e = err(&["natsume"], "wetting.force_spread=0.5");
+        assert!(
+            e.contains("wetting.force_spread") && !e.contains("--models"),
+            "{e}"
         );
+        // A key only natsume reads, swept with both models: the error says to use --models.
+        let e = err(&["natsume", "kondo"], "wetting.force_spread=2.1");
         assert!(
             e.contains("wetting.force_spread") && e.contains("--models"),
             "{e}"
         );
-        assert!(!out.exists(), "{} was created", out.display());
+        // An unknown key is a typo, not a key of the other model: no hint.
+        let e = err(&["kondo"], "wetting.force_sprad=2.1");
+        assert!(e.contains("force_sprad") && !e.contains("--models"), "{e}");
     }
 
     /// Every case gets its model's static angle, in case order, at the drop's resolution

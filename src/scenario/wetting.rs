@@ -224,16 +224,22 @@ fn uses(key: &str) -> &'static str {
     }
 }
 
+/// Whether the model named `model` reads the `[wetting]` key `key` (undotted); `none` and
+/// unknown names read everything (nothing to refuse).
+pub fn model_reads(model: &str, key: &str) -> bool {
+    match model {
+        "kondo" => KONDO_KEYS.contains(&key),
+        "natsume" => key != "contact_angle_deg",
+        _ => true,
+    }
+}
+
 /// The first key of `w` set to something other than its default that `w.model` does not
 /// read: a setting that would be silently ignored. A key written at its default (as in the
 /// `scenario.toml` a run writes) is accepted, and so is anything under an explicit
 /// `model = "none"`, which switches the whole table off (see [`missing_model`]).
 fn ignored_key(w: &WettingSpec) -> Option<String> {
-    let reads = |key: &str| match w.model.as_str() {
-        "kondo" => KONDO_KEYS.contains(&key),
-        "natsume" => key != "contact_angle_deg",
-        _ => true,
-    };
+    let reads = |key: &str| model_reads(&w.model, key);
     let set = toml::Table::try_from(w).ok()?;
     let default = toml::Table::try_from(WettingSpec::default()).ok()?;
     set.iter()
@@ -256,9 +262,6 @@ pub fn missing_model(text: &str) -> Option<String> {
         .min_by_key(|k| super::error::line_of_key(text, k))
 }
 
-/// How the error on a key the chosen model ignores begins (`nureru sweep` recognises it).
-pub const IGNORED: &str = "is not used by the";
-
 /// Value checks of `[wetting]` (the radii against `r_max` [l0], the largest list radius).
 pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
     let w = &sc.wetting;
@@ -271,7 +274,7 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
     if let Some(key) = ignored_key(w) {
         return Err((
             format!("wetting.{key}"),
-            format!("{IGNORED} `{}` model ({})", w.model, uses(&key)),
+            format!("is not used by the `{}` model ({})", w.model, uses(&key)),
         ));
     }
     if w.model == "none" {
