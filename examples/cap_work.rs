@@ -10,8 +10,10 @@
 //!
 //! `readings` tries every reading of which neighbours the three potential forces of eqs.
 //! (30), (31) and (35) sum over (liquid, solid or both, for each of F^s, F^l and F^sl), with
-//! and without the wall-normal projection of eq. (32), and prints each one's preferred angles
-//! (METHOD A9 is `F^s:solid F^l:liquid F^sl:solid`, projected: the `natsume` model).
+//! and without the wall-normal projection of eq. (32), each with eq. (37) along F_i or along
+//! n^in with F_i·n^in (`(F.n)n`, its first line: `eq37_direction = "normal"`), and prints
+//! each one's preferred angles (METHOD A9 is `solid / liquid / solid`, projected, along F_i:
+//! the `natsume` model).
 use nureru::models::surface_tension::classify::{Local, WetClass};
 use nureru::models::surface_tension::natsume2022::{Energies, combine, heaviside};
 use nureru::models::surface_tension::virtual_work::{
@@ -50,14 +52,15 @@ impl Set {
     }
 }
 
-/// One reading of eqs. (30)–(36): the sets of F^s, F^l and F^sl, and whether eq. (32) keeps
-/// only F^a's wall-normal part.
+/// One reading of eqs. (30)–(36): the sets of F^s, F^l and F^sl, whether eq. (32) keeps
+/// only F^a's wall-normal part, and whether eq. (37) acts along n^in with F_i·n^in.
 #[derive(Clone, Copy)]
 struct Reading {
     s: Set,
     l: Set,
     sl: Set,
     projected: bool,
+    along_normal: bool,
 }
 
 impl Reading {
@@ -71,7 +74,9 @@ impl Reading {
                     self.sl.sum(l) * e.gamma_sl,
                 ];
                 let h = heaviside(l.alpha_ratio(alpha0), dx);
-                Some(combine(f, &l.n_wall, h, self.projected))
+                let f = combine(f, &l.n_wall, h, self.projected);
+                let n = l.n_in();
+                Some(if self.along_normal { n * f.dot(&n) } else { f })
             }
             WetClass::Outer => Some(l.s_l * e.gamma_l),
             _ => None,
@@ -86,7 +91,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
         .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, spec)))
         .collect();
     let mut rows = Vec::new();
-    for projected in [true, false] {
+    for (projected, along_normal) in [(true, false), (false, false), (true, true), (false, true)] {
         for s in Set::ALL {
             for l in Set::ALL {
                 for sl in Set::ALL {
@@ -95,6 +100,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
                         l,
                         sl,
                         projected,
+                        along_normal,
                     };
                     let angles: Vec<Option<f64>> = youngs
                         .iter()
@@ -129,7 +135,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
         "preferred angle [deg] of each reading (eq. 37, Dx = {})",
         spec.heaviside_width
     );
-    print!("{:<40}", "F^s / F^l / F^sl over, eq. (32)");
+    print!("{:<48}", "F^s / F^l / F^sl over, eq. (32)");
     for y in youngs {
         print!(" θ_Y={y:<4}");
     }
@@ -140,13 +146,14 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
             r.s.name(),
             r.l.name(),
             r.sl.name(),
-            if r.projected {
-                "normal part"
-            } else {
-                "whole F^a"
+            match (r.projected, r.along_normal) {
+                (true, false) => "normal part",
+                (false, false) => "whole F^a",
+                (true, true) => "normal part, (F.n)n",
+                (false, true) => "whole F^a, (F.n)n",
             }
         );
-        print!("{name:<40}");
+        print!("{name:<48}");
         for a in angles {
             match a {
                 Some(a) => print!(" {a:8.1}"),

@@ -102,8 +102,8 @@ fn kondo_force_on_a_flat_surface() {
 }
 
 /// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
-/// water at l0 = 0.1 mm) and an unknown model or pinning mode, a force spread below l0, or a
-/// key the model does not read, is refused with its key.
+/// water at l0 = 0.1 mm) and an unknown model, pinning mode or eq. (37) direction, a force
+/// spread below l0, or a key the model does not read, is refused with its key.
 #[test]
 fn wetting_scenarios_check_the_capillary_limit() {
     use nureru::scenario::Scenario;
@@ -128,6 +128,20 @@ fn wetting_scenarios_check_the_capillary_limit() {
     // An unknown pinning mode (METHOD A12).
     let glue = natsume("pinning = \"glue\"");
     refused("natsume", &glue, "wetting.pinning", "predictor, full");
+    // An unknown direction of eq. (37) on the targets.
+    let sideways = natsume("eq37_direction = \"tangent\"");
+    refused(
+        "natsume",
+        &sideways,
+        "wetting.eq37_direction",
+        "force, normal",
+    );
+    refused(
+        "kondo",
+        "eq37_direction = \"normal\"",
+        "wetting.eq37_direction",
+        "natsume",
+    );
     // A force spread below one spacing.
     let spread = natsume("force_spread = 0.5");
     refused("natsume", &spread, "wetting.force_spread", "0.5");

@@ -84,3 +84,34 @@ fn natsume_forces_pull_harder_on_a_more_wettable_solid() {
         assert!(b > 0.1, "cap {theta}°: dQ/dcos θ_Y = {b:.3}");
     }
 }
+
+#[test]
+fn eq37_along_the_normal_orders_the_solids_like_young() {
+    // `eq37_direction = "normal"` (eq. 37's first line: along n^in with the normal part
+    // F_i · n^in) lets the solid reach the tangential force on the contact line through the
+    // tilt of n^in, so the preferred angle rises with θ_Y over the whole range (measured
+    // 37.2°, 44.5°, 78.7°, 98.8°, 108.4° for 30–150°; the default direction along F_i gives
+    // 38.4–69.9°) and the virtual work moves with cos θ_Y at 0.82 (60° cap) and 0.54 (90° cap)
+    // of Young's rate (0.36 and 0.18 along F_i). Still short of Young at both ends.
+    let caps = caps();
+    let spec = WettingSpec {
+        eq37_direction: "normal".into(),
+        ..WettingSpec::default()
+    };
+    let found: Vec<f64> = [30.0, 60.0, 90.0, 120.0, 150.0]
+        .iter()
+        .map(|&y| {
+            let q = curve(&caps, |c| c.natsume_forces(&spec, y));
+            preferred_angle(&q).expect("a stable angle")
+        })
+        .collect();
+    assert!(found.windows(2).all(|w| w[1] > w[0] + 5.0), "{found:?}");
+    assert!(found[4] > 100.0, "150° solid: {:.1}°", found[4]);
+    for (_, cap) in [&caps[4], &caps[7]] {
+        let b = young_sensitivity(
+            cap.spreading_work(&cap.natsume_forces(&spec, 30.0)),
+            cap.spreading_work(&cap.natsume_forces(&spec, 150.0)),
+        );
+        assert!((0.5..=1.2).contains(&b), "dQ/dcos θ_Y = {b:.3}");
+    }
+}

@@ -118,6 +118,7 @@ fn flat_layer_is_neutral_and_only_its_top_layer_is_surface() {
         heaviside_width: 0.75,
         smooth_curvature: true,
         spread_radius: 0.0,
+        along_normal: false,
     };
     let c = Cloud {
         pos: &pos,

@@ -78,14 +78,17 @@ pub fn from_scenario(
                 gamma_s: res.gamma_s,
                 gamma_sl: res.gamma_sl,
             };
-            vec![Box::new(natsume2022::NatsumeForce::new(
-                classifier,
-                energies,
-                w.calibrate.then_some(w.calibration_relaxed),
-                w.heaviside_width,
-                w.smooth_curvature,
-                w.force_spread * l0,
-            ))]
+            vec![Box::new(
+                natsume2022::NatsumeForce::new(
+                    classifier,
+                    energies,
+                    w.calibrate.then_some(w.calibration_relaxed),
+                    w.heaviside_width,
+                    w.smooth_curvature,
+                    w.force_spread * l0,
+                )
+                .along_normal(w.eq37_direction == "normal"),
+            )]
         }
         _ => Vec::new(),
     })

@@ -11,6 +11,9 @@ pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
 /// Known pinning modes of inner particles (METHOD A12: V-pred, V-pin).
 pub const PINNING: &[&str] = &["predictor", "full"];
 
+/// Known directions of eq. (37)'s force on the wetting targets (`eq37_direction`).
+pub const EQ37_DIRECTIONS: &[&str] = &["force", "normal"];
+
 /// `[wetting]`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -68,6 +71,12 @@ pub struct WettingSpec {
     /// that particles with a PPE unknown carry part of it and the pressure balances it (a
     /// deviation; 0 = on the surface particle alone, as in the paper). `natsume` only.
     pub force_spread: f64,
+    /// Direction of eq. (37)'s force on the wetting targets: `force` (along F_i of eq. 36,
+    /// the second line of eq. 37 read literally, the default) or `normal` (along n^in with
+    /// the normal part F_i · n^in, the first line: `d (P^n − P^n|flat) / h n^in`, P^n the
+    /// force in the normal direction). Outer particles are the same either way (F^l is
+    /// along n^in). `natsume` only.
+    pub eq37_direction: String,
 }
 
 impl Default for WettingSpec {
@@ -90,6 +99,7 @@ impl Default for WettingSpec {
             calibration_relaxed: crate::calibrate::RELAXED_FACTOR,
             smooth_curvature: true,
             force_spread: 0.0,
+            eq37_direction: "force".into(),
         }
     }
 }
@@ -318,6 +328,16 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             format!(
                 "must be 0 (off) or in [1, {r_max}] l0, got {}",
                 w.force_spread
+            ),
+        ));
+    }
+    if !EQ37_DIRECTIONS.contains(&w.eq37_direction.as_str()) {
+        return Err((
+            "wetting.eq37_direction".into(),
+            format!(
+                "unknown direction `{}`; known: {} (eq. 37's second and first line)",
+                w.eq37_direction,
+                EQ37_DIRECTIONS.join(", ")
             ),
         ));
     }

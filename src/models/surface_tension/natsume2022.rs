@@ -78,6 +78,9 @@ pub struct NatsumeForce {
     /// ([`ishii_sugii2012::spread_over_layer`]); 0 keeps it on the surface particle (the
     /// paper).
     pub spread_radius: f64,
+    /// Eq. (37)'s force on the targets along n^in with F_i · n^in (its first line) instead
+    /// of along F_i (`[wetting] eq37_direction = "normal"`).
+    pub along_normal: bool,
 }
 
 impl NatsumeForce {
@@ -106,6 +109,15 @@ impl NatsumeForce {
             heaviside_width: dx,
             smooth_curvature,
             spread_radius,
+            along_normal: false,
+        }
+    }
+
+    /// The same model with eq. (37) on the targets along n^in (`along`) or along F_i.
+    pub fn along_normal(self, along: bool) -> Self {
+        Self {
+            along_normal: along,
+            ..self
         }
     }
 
@@ -119,7 +131,15 @@ impl NatsumeForce {
             loc.alpha_ratio(self.classifier.alpha0),
             self.heaviside_width,
         );
-        combine([f_s, f_l, f_sl], &loc.n_wall, h, true)
+        let f = combine([f_s, f_l, f_sl], &loc.n_wall, h, true);
+        if self.along_normal {
+            // Eq. (37), first line: P^n is the force in the normal direction, and the
+            // result points along n^in.
+            let n = loc.n_in();
+            n * f.dot(&n)
+        } else {
+            f
+        }
     }
 
     /// F_i that enters eq. (37): eq. (36) for targets, F^l for outer particles, else none.
@@ -261,6 +281,7 @@ pub fn static_liquid_forces(
         heaviside_width: 0.75,
         smooth_curvature,
         spread_radius: 0.0,
+        along_normal: false,
     };
     let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);
     (f, locals)
