@@ -59,19 +59,19 @@ fn glass_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.5° (36.4° with the former 0.8 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy)"]
+#[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.5° (36.4° with the former 0.8 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy); with wetting.eq37_direction = \"normal\" (off) 66.5°, but glass then stays at 86.8°"]
 fn nylon_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("nylon-coarse");
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 7.2-7.5 ms (run stops: drop lost >50 % of its particles); its peak kinetic energy is 26× what the drop can release (run::energy)"]
+#[ignore = "known gap (issue 3 note): the paraffin-coarse drop retracts past 150° and jumps off the plate within 7.2-7.5 ms (run stops: drop lost >50 % of its particles); its peak kinetic energy is 26× what the drop can release (run::energy); with wetting.eq37_direction = \"normal\" (off) it stays on the plate at 111.6°"]
 fn paraffin_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("paraffin-coarse");
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles), or with another neighbour order a particle flung off it passes 10 m/s at 4.2 ms; at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up"]
+#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles), or with another neighbour order a particle flung off it passes 10 m/s at 4.2 ms; at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up; with wetting.eq37_direction = \"normal\" (off) it settles at 120.9° (paper resolution 129.7°)"]
 fn a_150_degree_solid_gives_a_high_angle() {
     // The paraffin-coarse drop on the synthetic dispersive 150° solid of METHOD §12.6.
     let text = builtin::text("paraffin-coarse")
