@@ -121,6 +121,20 @@ pub struct ResolvedWetting {
 
 type Check<T> = Result<T, (String, String)>;
 
+/// `wetting.KEY` must be one of `known`: the error names what it is and the known values.
+fn one_of(key: &str, value: &str, known: &[&str], what: &str, note: &str) -> Check<()> {
+    if known.contains(&value) {
+        return Ok(());
+    }
+    Err((
+        format!("wetting.{key}"),
+        format!(
+            "unknown {what} `{value}`; known: {} ({note})",
+            known.join(", ")
+        ),
+    ))
+}
+
 /// Components [N/m] → library units [mJ/m²].
 fn energy_of(c: [f64; 3]) -> SurfaceEnergy {
     SurfaceEnergy::new(c[0] * 1e3, c[1] * 1e3, c[2] * 1e3)
@@ -331,26 +345,20 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             ),
         ));
     }
-    if !EQ37_DIRECTIONS.contains(&w.eq37_direction.as_str()) {
-        return Err((
-            "wetting.eq37_direction".into(),
-            format!(
-                "unknown direction `{}`; known: {} (eq. 37's second and first line)",
-                w.eq37_direction,
-                EQ37_DIRECTIONS.join(", ")
-            ),
-        ));
-    }
-    if !PINNING.contains(&w.pinning.as_str()) {
-        return Err((
-            "wetting.pinning".into(),
-            format!(
-                "unknown pinning `{}`; known: {} (METHOD A12: V-pred, V-pin)",
-                w.pinning,
-                PINNING.join(", ")
-            ),
-        ));
-    }
+    one_of(
+        "eq37_direction",
+        &w.eq37_direction,
+        EQ37_DIRECTIONS,
+        "direction",
+        "eq. 37's second and first line",
+    )?;
+    one_of(
+        "pinning",
+        &w.pinning,
+        PINNING,
+        "pinning",
+        "METHOD A12: V-pred, V-pin",
+    )?;
     for (key, v) in [("eta", w.eta), ("beta1", w.beta1), ("beta2", w.beta2)] {
         if !(v > 0.0 && v < 1.0) {
             return Err((
