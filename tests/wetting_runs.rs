@@ -30,7 +30,12 @@ fn equilibrium_angle(sc: Scenario, tag: &str) -> (f64, f64, Summary) {
 
 /// The built-in coarse scenario `name` settles within ±8° of its Young angle.
 fn settles_near_young(name: &str) -> Summary {
-    let sc = builtin::load(name, &[]).expect("built-in scenario");
+    settles_near_young_with(name, &[])
+}
+
+/// The same with `--set` overrides.
+fn settles_near_young_with(name: &str, set: &[String]) -> Summary {
+    let sc = builtin::load(name, set).expect("built-in scenario");
     let (theta, young, summary) = equilibrium_angle(sc, name);
     println!("{name}: θ/2 = {theta:.1}°, Young {young:.1}°");
     assert!(
@@ -62,6 +67,14 @@ fn glass_coarse_reaches_its_young_angle() {
 #[ignore = "known gap (issue 3 note): nylon-coarse settles at θ/2 36.5° (36.4° with the former 0.8 l0 wall collision distance; 49.5-51.0° before the contact-radius fix of the same session) against the Young 71.8°, and its peak kinetic energy is 2.36× what the drop can release (run::energy); with wetting.eq37_direction = \"normal\" (off) 66.5°, but glass then stays at 86.8°"]
 fn nylon_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("nylon-coarse");
+}
+
+/// With eq. (37) along n^in on the targets (its first line, `eq37_direction = "normal"`, off
+/// by default) the nylon drop reaches Young's angle (measured 66.5°, Young 71.8°), where the
+/// default reading holds it at 36.5° (the ignored test above).
+#[test]
+fn nylon_coarse_reaches_its_young_angle_with_eq37_along_the_normal() {
+    let _ = settles_near_young_with("nylon-coarse", &["wetting.eq37_direction=normal".into()]);
 }
 
 #[test]
