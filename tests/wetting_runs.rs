@@ -84,7 +84,7 @@ fn paraffin_coarse_reaches_its_young_angle() {
 }
 
 #[test]
-#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles), or with another neighbour order a particle flung off it passes 10 m/s at 4.2 ms; at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up; with wetting.eq37_direction = \"normal\" (off) it settles at 120.9° (paper resolution 129.7°)"]
+#[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles), or with another neighbour order a particle flung off it passes 10 m/s at 4.2 ms; at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up; with wetting.eq37_direction = \"normal\" (off) the coarse sweep's 150° case settles at θ/2 120.9° (129.7° at paper resolution)"]
 fn a_150_degree_solid_gives_a_high_angle() {
     // The paraffin-coarse drop on the synthetic dispersive 150° solid of METHOD §12.6.
     let text = builtin::text("paraffin-coarse")
