@@ -83,15 +83,46 @@ fn paraffin_coarse_reaches_its_young_angle() {
     let _ = settles_near_young("paraffin-coarse");
 }
 
+/// Eq. (37) along n^in (`eq37_direction = "normal"`) with the force shared over the interface
+/// layer (`force_spread = 2.1`), both off by default: the paraffin drop stays on the plate and
+/// reaches Young's angle (measured 130.6°, Young 130.0°), where by default it jumps off.
+#[test]
+fn paraffin_coarse_reaches_its_young_angle_with_eq37_along_the_normal_and_spread() {
+    let set = ["wetting.eq37_direction=normal", "wetting.force_spread=2.1"];
+    let _ = settles_near_young_with("paraffin-coarse", &set.map(String::from));
+}
+
+/// The paraffin-coarse drop on the synthetic dispersive solid of Young angle `young`.
+fn synthetic_paraffin_coarse(young: f64, set: &[&str]) -> Scenario {
+    let text = builtin::text("paraffin-coarse")
+        .expect("built-in scenario")
+        .replace(
+            "solid = \"adjusted-paraffin\"",
+            &format!("young_angle_deg = {young:.1}"),
+        );
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    Scenario::from_toml_with_overrides(&text, "synthetic.toml", &set).unwrap()
+}
+
 #[test]
 #[ignore = "known gap (issue 3 note): the 150° drop leaves the plate within 6.6 ms (run stops: drop lost >50 % of its particles), or with another neighbour order a particle flung off it passes 10 m/s at 4.2 ms; at coarse resolution the 90° drop does too, by 56 ms, and at paper resolution every drop from 90° up; with wetting.eq37_direction = \"normal\" (off) the coarse sweep's 150° case settles at θ/2 120.9° (129.7° at paper resolution)"]
 fn a_150_degree_solid_gives_a_high_angle() {
     // The paraffin-coarse drop on the synthetic dispersive 150° solid of METHOD §12.6.
-    let text = builtin::text("paraffin-coarse")
-        .expect("built-in scenario")
-        .replace("solid = \"adjusted-paraffin\"", "young_angle_deg = 150.0");
-    let sc = Scenario::from_toml(&text, "p150.toml").unwrap();
-    let (theta, young, _) = equilibrium_angle(sc, "p150");
+    high_angle_on_150_degrees("p150", &[]);
+}
+
+/// The same with eq. (37) along n^in and the force shared over the interface layer (both off
+/// by default): the drop stays on the plate above 135° (measured 137.9°).
+#[test]
+fn a_150_degree_solid_gives_a_high_angle_with_eq37_along_the_normal_and_spread() {
+    let set = ["wetting.eq37_direction=normal", "wetting.force_spread=2.1"];
+    high_angle_on_150_degrees("p150-normal-spread", &set);
+}
+
+/// The drop of [`synthetic_paraffin_coarse`] on 150° measures above 135° (run in a directory
+/// named after `tag`).
+fn high_angle_on_150_degrees(tag: &str, set: &[&str]) {
+    let (theta, young, _) = equilibrium_angle(synthetic_paraffin_coarse(150.0, set), tag);
     println!("150°: θ/2 = {theta:.1}°");
     assert!(theta > 135.0 && young > 149.9, "θ = {theta:.1}°");
 }
