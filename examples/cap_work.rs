@@ -15,7 +15,9 @@
 //! each one's preferred angles (METHOD A9 is `solid / liquid / solid`, projected, along F_i:
 //! the `natsume` model).
 use nureru::models::surface_tension::classify::{Local, WetClass};
-use nureru::models::surface_tension::natsume2022::{Energies, combine, heaviside};
+use nureru::models::surface_tension::natsume2022::{
+    Energies, along_normal_part, combine, heaviside,
+};
 use nureru::models::surface_tension::virtual_work::{
     CapOnPlate, REFERENCE_RADIUS, cap_angles, exact_spreading_work, preferred_angle,
     synthetic_energies,
@@ -75,8 +77,11 @@ impl Reading {
                 ];
                 let h = heaviside(l.alpha_ratio(alpha0), dx);
                 let f = combine(f, &l.n_wall, h, self.projected);
-                let n = l.n_in();
-                Some(if self.along_normal { n * f.dot(&n) } else { f })
+                Some(if self.along_normal {
+                    along_normal_part(f, &l.n_in())
+                } else {
+                    f
+                })
             }
             WetClass::Outer => Some(l.s_l * e.gamma_l),
             _ => None,

@@ -87,7 +87,7 @@ pub fn from_scenario(
                     w.smooth_curvature,
                     w.force_spread * l0,
                 )
-                .along_normal(w.eq37_direction == "normal"),
+                .along_normal(w.eq37_along_normal()),
             )]
         }
         _ => Vec::new(),

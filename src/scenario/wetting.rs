@@ -79,6 +79,13 @@ pub struct WettingSpec {
     pub eq37_direction: String,
 }
 
+impl WettingSpec {
+    /// Whether eq. (37) acts on the targets along n^in (`eq37_direction = "normal"`).
+    pub fn eq37_along_normal(&self) -> bool {
+        self.eq37_direction == "normal"
+    }
+}
+
 impl Default for WettingSpec {
     fn default() -> Self {
         Self {

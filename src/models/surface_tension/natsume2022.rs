@@ -52,6 +52,12 @@ pub fn combine([f_s, f_l, f_sl]: [Vec3; 3], n_wall: &Vec3, h: f64, project: bool
     f_an - f_e * h // eq. (36)
 }
 
+/// Eq. (37)'s first line on a target: the part of its force `f` along the unit normal
+/// `n_in`, `(f · n^in) n^in` (`[wetting] eq37_direction = "normal"`).
+pub fn along_normal_part(f: Vec3, n_in: &Vec3) -> Vec3 {
+    n_in * f.dot(n_in)
+}
+
 /// Surface free energies the model needs [N/m].
 #[derive(Debug, Clone, Copy)]
 pub struct Energies {
@@ -137,10 +143,7 @@ impl NatsumeForce {
         );
         let f = combine([f_s, f_l, f_sl], &loc.n_wall, h, true);
         if self.along_normal {
-            // Eq. (37), first line: P^n is the force in the normal direction, and the
-            // result points along n^in.
-            let n = loc.n_in();
-            n * f.dot(&n)
+            along_normal_part(f, &loc.n_in())
         } else {
             f
         }

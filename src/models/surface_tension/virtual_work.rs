@@ -158,7 +158,7 @@ impl CapOnPlate {
             spec.smooth_curvature,
             0.0,
         )
-        .along_normal(spec.eq37_direction == "normal");
+        .along_normal(spec.eq37_along_normal());
         // F^surf [N/m³] times V0 = l0³ = 1.
         self.eq37_forces(|l| model.potential_force(l), spec.smooth_curvature)
     }
