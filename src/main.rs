@@ -141,7 +141,7 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             })
             .ok();
             let (dir, cases) = nureru::sweep::run_sweep(&args)?;
-            print!("{}", nureru::sweep::markdown(&cases));
+            print!("{}", nureru::sweep::markdown(&cases, args.start));
             println!("output: {}", dir.display());
             Ok(ExitCode::SUCCESS)
         }

@@ -51,6 +51,76 @@ pub struct SweepArgs {
     /// as wetting.force_spread, needs --models with that model alone.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// The drop each case starts from: the paper's hemisphere, or the cap of the case's Young
+    /// angle with as many particles (already at Young: an emergent angle must stay there).
+    #[arg(long, value_enum, default_value_t = Start::Hemisphere)]
+    pub start: Start,
+}
+
+/// The initial drop of every case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Start {
+    /// The 4.1 hemisphere of radius 1 mm (the paper's start, 90°).
+    Hemisphere,
+    /// The spherical cap of the case's Young angle holding as many particles as the
+    /// hemisphere (see `young_cap_volume`).
+    /// A drop whose angle emerges from its forces settles at the same angle from either
+    /// start; one that moves away from Young here is driven there by the model, not stalled
+    /// on its way from 90°.
+    Young,
+}
+
+impl Start {
+    /// The `[[geometry]]` table of the drop of Young angle `theta` [degrees] at spacing `l0`.
+    fn geometry(self, theta: f64, l0: f64) -> String {
+        match self {
+            Start::Hemisphere => format!(
+                "type = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = {HEMISPHERE_RADIUS:e}\n"
+            ),
+            Start::Young => format!(
+                "type = \"cap\"\nbase_center = [0.0, 0.0, 0.0]\ncontact_angle_deg = {theta:e}\n\
+                 volume = {:e}\n",
+                young_cap_volume(theta.to_radians(), l0)
+            ),
+        }
+    }
+
+    /// Its name in `sweep.md`.
+    fn describe(self) -> &'static str {
+        match self {
+            Start::Hemisphere => "the paper's hemisphere (R = 1 mm, 90°)",
+            Start::Young => "the cap of each case's Young angle (--start young)",
+        }
+    }
+}
+
+/// Radius of the paper's initial hemisphere [m] (4.1: a 2 mm drop).
+const HEMISPHERE_RADIUS: f64 = 1e-3;
+
+/// Volume [m³] of the cap of contact angle `theta` [rad] whose lattice drop holds as many
+/// particles as the hemisphere's. Both shapes take the lattice points inside them with the
+/// base plane on a lattice layer, so a drop of cap volume V and base radius a holds about
+/// (V + π a² l0 / 2) / l0³ particles: the base layer adds half a layer. A flat cap's base is
+/// wide, so it needs a smaller V; the fixed point contracts by about π a² l0 / (3 V) < 1.
+fn young_cap_volume(theta: f64, l0: f64) -> f64 {
+    use std::f64::consts::PI;
+    let r = HEMISPHERE_RADIUS;
+    let target = 2.0 / 3.0 * PI * r.powi(3) + 0.5 * PI * r * r * l0;
+    let mut v = 2.0 / 3.0 * PI * r.powi(3);
+    for _ in 0..50 {
+        let a = crate::geometry::cap_radius(v, theta) * theta.sin();
+        v = target - 0.5 * PI * a * a * l0;
+    }
+    v
+}
+
+/// What every case of one sweep shares.
+#[derive(Debug, Clone, Copy)]
+struct Plan<'a> {
+    l0: f64,
+    end: f64,
+    start: Start,
+    set: &'a [String],
 }
 
 /// One finished case.
@@ -87,8 +157,9 @@ impl Case {
     }
 }
 
-/// The 4.1 drop on the synthetic solid of Young angle `theta` at spacing `l0`.
-pub fn scenario_text(model: &str, theta: f64, l0: f64, end_time: f64) -> String {
+/// The 4.1 drop on the synthetic solid of Young angle `theta` at spacing `l0`, starting from
+/// `start`.
+pub fn scenario_text(model: &str, theta: f64, l0: f64, end_time: f64, start: Start) -> String {
     let dt = 1e-5 * (l0 / 1e-4).powf(1.5);
     let count = (0.01 / l0).round() as u32;
     format!(
@@ -98,11 +169,12 @@ pub fn scenario_text(model: &str, theta: f64, l0: f64, end_time: f64) -> String 
          [fluid]\nmaterial = \"water\"\n\
          [wetting]\nmodel = \"{model}\"\nyoung_angle_deg = {theta:e}\n\
          [measure]\ncontact_angle = true\nequilibrium = true\n\
-         [[geometry]]\ntype = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n\
+         [[geometry]]\n{drop}\
          [[geometry]]\ntype = \"plate\"\ncenter = [0.0, 0.0, {z:e}]\ncount = [{count}, {count}]\nwall_layers = 1\ndummy_layers = 3\n\
          [domain]\nmargin = 20.0\n\
          [output]\nframe_interval = 0.05\nseries_every = 20\n",
-        z = -l0
+        z = -l0,
+        drop = start.geometry(theta, l0)
     )
 }
 
@@ -126,10 +198,16 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     {
         bail!("--models: unknown model `{m}`; known: natsume, kondo");
     }
+    let plan = Plan {
+        l0,
+        end: args.end_time,
+        start: args.start,
+        set: &args.set,
+    };
     // A bad --set stops the sweep before anything is written.
     if let Some(&theta) = args.angles.first() {
         for m in &args.models {
-            case_scenario(m, theta, l0, args.end_time, &args.set)?;
+            case_scenario(m, theta, &plan)?;
         }
     }
     let dir = crate::io::outdir::prepare_output_dir(
@@ -148,7 +226,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar.set_message("static cap forces, before the runs");
-    let statics = static_angles(&args.models, &args.angles, l0, args.end_time, &args.set)?;
+    let statics = static_angles(&args.models, &args.angles, &plan)?;
     let queue = Mutex::new(todo.iter().enumerate());
     let done: Mutex<Vec<(usize, Result<Case>)>> = Mutex::new(Vec::new());
     // Several runs at once already keep the cores busy: their PPE solves stay on one
@@ -164,7 +242,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
                 while let Some((k, (model, theta))) =
                     queue.lock().map(|mut q| q.next()).ok().flatten()
                 {
-                    let r = run_case(&dir, model, *theta, l0, args.end_time, &args.set);
+                    let r = run_case(&dir, model, *theta, &plan);
                     bar.inc(1);
                     bar.set_message(format!("{model} {theta}°"));
                     if let Ok(mut d) = done.lock() {
@@ -182,26 +260,21 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     for (c, s) in cases.iter_mut().zip(statics) {
         c.static_angle = s.unwrap_or(f64::NAN);
     }
-    write_outputs(&dir, &cases)?;
+    write_outputs(&dir, &cases, args.start)?;
     Ok((dir, cases))
 }
 
 /// The static preferred angle of every (model, angle) case, in the order of the cases: the
 /// drop's radius in l0 and each model's `[wetting]` table (with the `--set` overrides) as
-/// the case's scenario has them; for `kondo` the prescribed angle.
-fn static_angles(
-    models: &[String],
-    angles: &[f64],
-    l0: f64,
-    end: f64,
-    set: &[String],
-) -> Result<Vec<Option<f64>>> {
+/// the case's scenario has them; for `kondo` the prescribed angle. It does not depend on
+/// the start: the caps are the lattice caps of every angle.
+fn static_angles(models: &[String], angles: &[f64], plan: &Plan) -> Result<Vec<Option<f64>>> {
     let mut out = Vec::new();
     for m in models {
         let Some(&first) = angles.first() else {
             continue;
         };
-        let spec = case_scenario(m, first, l0, end, set)?.1.wetting;
+        let spec = case_scenario(m, first, plan)?.1.wetting;
         let model = if m == "kondo" {
             virtual_work::Model::Kondo
         } else {
@@ -214,7 +287,7 @@ fn static_angles(
         out.extend(virtual_work::preferred_angles(
             model,
             &forced,
-            1e-3 / l0,
+            1e-3 / plan.l0,
             &spec,
         ));
     }
@@ -222,17 +295,11 @@ fn static_angles(
 }
 
 /// Name and scenario of one case, with the sweep's `--set` overrides.
-fn case_scenario(
-    model: &str,
-    theta: f64,
-    l0: f64,
-    end: f64,
-    set: &[String],
-) -> Result<(String, Scenario)> {
-    let text = scenario_text(model, theta, l0, end);
+fn case_scenario(model: &str, theta: f64, plan: &Plan) -> Result<(String, Scenario)> {
+    let text = scenario_text(model, theta, plan.l0, plan.end, plan.start);
     let name = format!("{model}-{theta:03.0}");
-    let sc =
-        Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), set).map_err(|e| {
+    let sc = Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), plan.set).map_err(
+        |e| {
             // A valid key this model does not read (an unknown one is a parse error).
             let ignored = matches!(e, crate::scenario::ScenarioError::Invalid { .. })
                 && e.key()
@@ -247,19 +314,13 @@ fn case_scenario(
             } else {
                 e
             }
-        })?;
+        },
+    )?;
     Ok((name, sc))
 }
 
-fn run_case(
-    dir: &Path,
-    model: &str,
-    theta: f64,
-    l0: f64,
-    end: f64,
-    set: &[String],
-) -> Result<Case> {
-    let (name, sc) = case_scenario(model, theta, l0, end, set)?;
+fn run_case(dir: &Path, model: &str, theta: f64, plan: &Plan) -> Result<Case> {
+    let (name, sc) = case_scenario(model, theta, plan)?;
     let opts = RunOptions::quiet_into(dir.join(&name));
     let out = run::run(sc, &opts).with_context(|| format!("sweep case {name}"))?;
     let m = &out.summary.measurements;
@@ -308,7 +369,7 @@ pub fn errors(cases: &[Case], model: &str) -> Option<(f64, f64)> {
     Some((mean, max))
 }
 
-fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
+fn write_outputs(dir: &Path, cases: &[Case], start: Start) -> Result<()> {
     let mut csv = String::from(
         "model,young_angle_deg,contact_angle_half_deg,contact_angle_fit_deg,contact_angle_volume_deg,rel_error_half,steps,wall_s,static_angle_deg\n",
     );
@@ -328,7 +389,7 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
         )?;
     }
     crate::io::write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
-    crate::io::write_atomic(&dir.join("sweep.md"), markdown(cases).as_bytes())?;
+    crate::io::write_atomic(&dir.join("sweep.md"), markdown(cases, start).as_bytes())?;
     let mut pts: Vec<SweepPoint> = cases
         .iter()
         .map(|c| SweepPoint {
@@ -351,11 +412,10 @@ fn write_outputs(dir: &Path, cases: &[Case]) -> Result<()> {
     Ok(())
 }
 
-/// The Markdown table of `sweep.md`.
-pub fn markdown(cases: &[Case]) -> String {
-    let mut s = String::from(
-        "| model | θ Young [°] | static θ [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status | peak KE / releasable | surface work / releasable |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
+/// The Markdown table of `sweep.md`, for cases started from `start`.
+pub fn markdown(cases: &[Case], start: Start) -> String {
+    let mut s = format!("Start: {}.\n\n", start.describe());
+    s += "| model | θ Young [°] | static θ [°] | θ/2 [°] | cap fit [°] | volume [°] | rel. error (θ/2) | steps | status | peak KE / releasable | surface work / releasable |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for c in cases {
         let _ = writeln!(
             s,
@@ -381,8 +441,9 @@ pub fn markdown(cases: &[Case]) -> String {
           at, before any dynamics (virtual work of the spreading mode, \
           models::surface_tension::virtual_work; `none`: not within 20–160°).\n";
     s += "\nEnergy columns: the peak kinetic energy and the surface force's total work, each over \
-          the free energy the drop can release from its hemisphere (run::energy); a physical \
-          model stays below 1 in both.\n";
+          the free energy the drop can release from its start (run::energy); a physical \
+          model stays below 1 in both. From a Young cap that energy is small (the lattice \
+          cap's few degrees off Young, and the weight), so the ratios are large.\n";
     let mut models: Vec<&str> = cases.iter().map(|c| c.model.as_str()).collect();
     models.dedup();
     s.push('\n');
@@ -433,6 +494,7 @@ mod tests {
             out: Some(out.clone()),
             force: false,
             set: Vec::new(),
+            start: Start::Hemisphere,
         };
         // The sweep's error for `models` and one `--set`; nothing may have been written.
         let err = |models: &[&str], set: &str| {
@@ -469,20 +531,20 @@ mod tests {
     #[test]
     fn each_case_gets_its_models_static_angle() {
         let models = vec!["kondo".to_string(), "natsume".to_string()];
-        let got = static_angles(&models, &[60.0, 90.0], 1.5e-4, 0.01, &[]).unwrap();
+        let plan = |set| Plan {
+            l0: 1.5e-4,
+            end: 0.01,
+            start: Start::Hemisphere,
+            set,
+        };
+        let got = static_angles(&models, &[60.0, 90.0], &plan(&[])).unwrap();
         assert_eq!(got.len(), 4);
         for (k, young) in [(0, 60.0), (1, 90.0)] {
             let t = got[k].expect("kondo holds a coarse cap");
             assert!((t - young).abs() <= 10.0, "kondo {young}: {t:.1}");
         }
-        let forced = static_angles(
-            &models[..1],
-            &[60.0, 90.0],
-            1.5e-4,
-            0.01,
-            &["wetting.contact_angle_deg=90".into()],
-        )
-        .unwrap();
+        let set = ["wetting.contact_angle_deg=90".to_string()];
+        let forced = static_angles(&models[..1], &[60.0, 90.0], &plan(&set)).unwrap();
         assert_eq!(forced[0], got[1]);
         // natsume's own row, not kondo's.
         assert!(
@@ -490,5 +552,43 @@ mod tests {
             "{:?}",
             got[2]
         );
+    }
+
+    /// `--start young`: each case starts from the lattice cap of its Young angle, holding as
+    /// many particles as the hemisphere within 2 % (687 at the coarse spacing, R = 6.7 l0;
+    /// measured 683–699), and θ/2 reads it 0–7° above its Young angle, as it reads the
+    /// hemisphere 94.2° (a lattice drop's outermost layer; measured +1.4° at 30° to +6.1° at
+    /// 120°).
+    #[test]
+    fn a_young_start_is_the_cap_of_the_cases_angle() {
+        let l0 = 1.5e-4;
+        let drop = |theta: f64, start| {
+            let plan = Plan {
+                l0,
+                end: 0.01,
+                start,
+                set: &[],
+            };
+            let sc = case_scenario("natsume", theta, &plan)
+                .expect("valid case")
+                .1;
+            let sim = crate::step::Simulation::new(sc).expect("geometry");
+            let pos = &sim.particles.pos[..sim.particles.n_fluid()];
+            let half = crate::measure::contact_angle_half_deg(pos, -l0, l0).expect("θ/2");
+            (pos.len(), half)
+        };
+        let (n_hemi, half_hemi) = drop(40.0, Start::Hemisphere);
+        assert_eq!(drop(140.0, Start::Hemisphere), (n_hemi, half_hemi));
+        assert!(
+            (half_hemi - 92.0).abs() < 3.0,
+            "hemisphere at {half_hemi:.1}°"
+        );
+        for theta in [30.0, 40.0, 60.0, 90.0, 120.0, 140.0, 150.0] {
+            let (n, half) = drop(theta, Start::Young);
+            let dn = n as f64 / n_hemi as f64 - 1.0;
+            assert!(dn.abs() < 0.02, "{theta}°: {n} particles vs {n_hemi}");
+            let above = half - theta;
+            assert!((0.0..7.0).contains(&above), "{theta}°: θ/2 {half:.1}°");
+        }
     }
 }
