@@ -408,7 +408,8 @@ fn write_outputs(dir: &Path, cases: &[Case], start: Start) -> Result<()> {
         young_deg: c.young,
         measured_deg: c.static_angle,
     }));
-    sweep_plot(&pts, &dir.join("sweep.png"))?;
+    let from = (start == Start::Young).then_some("from Young caps");
+    sweep_plot(&pts, from, &dir.join("sweep.png"))?;
     Ok(())
 }
 

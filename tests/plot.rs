@@ -240,7 +240,7 @@ fn sweep_plot_has_one_marker_colour_per_model_and_the_identity_line() {
         young_deg: 170.0,
         measured_deg: f64::NAN,
     });
-    sweep_plot(&pts, &path).unwrap();
+    sweep_plot(&pts, None, &path).unwrap();
     let img = Img::read(&path);
     assert_eq!((img.w, img.h), (800, 800));
     // Five filled r = 5 circles (~80 px each) plus a legend marker per model.

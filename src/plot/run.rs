@@ -137,8 +137,13 @@ pub struct SweepPoint {
 }
 
 /// Measured against theoretical angle, one marker colour per model (in order of first
-/// appearance), with the y = x line; both axes 0–180°.
-pub fn sweep_plot(points: &[SweepPoint], path: &Path) -> Result<(), PlotError> {
+/// appearance), with the y = x line; both axes 0–180°. `start`, when given, ends the title
+/// (where the drops started from, e.g. "from Young caps").
+pub fn sweep_plot(
+    points: &[SweepPoint],
+    start: Option<&str>,
+    path: &Path,
+) -> Result<(), PlotError> {
     let mut series: Vec<Series> = Vec::new();
     for p in points {
         let i = match series.iter().position(|s| s.name == p.model) {
@@ -151,7 +156,10 @@ pub fn sweep_plot(points: &[SweepPoint], path: &Path) -> Result<(), PlotError> {
         series[i].points.push((p.young_deg, p.measured_deg));
     }
     let plot = LinePlot {
-        title: Some("Contact angle: measured vs Young".into()),
+        title: Some(match start {
+            Some(from) => format!("Contact angle: measured vs Young, {from}"),
+            None => "Contact angle: measured vs Young".into(),
+        }),
         x_label: "Young (theoretical) angle [°]".into(),
         y_label: "measured angle [°]".into(),
         series,
