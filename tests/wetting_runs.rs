@@ -33,9 +33,9 @@ fn settles_near_young(name: &str) -> Summary {
     settles_near_young_with(name, &[])
 }
 
-/// The same with `--set` overrides.
-fn settles_near_young_with(name: &str, set: &[String]) -> Summary {
-    let sc = builtin::load(name, set).expect("built-in scenario");
+/// The same with `--set` overrides (`key=value`, as on the command line).
+fn settles_near_young_with(name: &str, set: &[&str]) -> Summary {
+    let sc = builtin::load(name, &overrides(set)).expect("built-in scenario");
     let (theta, young, summary) = equilibrium_angle(sc, name);
     println!("{name}: θ/2 = {theta:.1}°, Young {young:.1}°");
     assert!(
@@ -74,7 +74,7 @@ fn nylon_coarse_reaches_its_young_angle() {
 /// default reading holds it at 36.5° (the ignored test above).
 #[test]
 fn nylon_coarse_reaches_its_young_angle_with_eq37_along_the_normal() {
-    let _ = settles_near_young_with("nylon-coarse", &["wetting.eq37_direction=normal".into()]);
+    let _ = settles_near_young_with("nylon-coarse", &["wetting.eq37_direction=normal"]);
 }
 
 #[test]
@@ -89,7 +89,7 @@ fn paraffin_coarse_reaches_its_young_angle() {
 #[test]
 fn paraffin_coarse_reaches_its_young_angle_with_eq37_along_the_normal_and_spread() {
     let set = ["wetting.eq37_direction=normal", "wetting.force_spread=2.1"];
-    let _ = settles_near_young_with("paraffin-coarse", &set.map(String::from));
+    let _ = settles_near_young_with("paraffin-coarse", &set);
 }
 
 /// The paraffin-coarse drop on the synthetic dispersive solid of Young angle `young`.
@@ -100,8 +100,12 @@ fn synthetic_paraffin_coarse(young: f64, set: &[&str]) -> Scenario {
             "solid = \"adjusted-paraffin\"",
             &format!("young_angle_deg = {young:.1}"),
         );
-    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
-    Scenario::from_toml_with_overrides(&text, "synthetic.toml", &set).unwrap()
+    Scenario::from_toml_with_overrides(&text, "synthetic.toml", &overrides(set)).unwrap()
+}
+
+/// `--set` overrides as the scenario loader takes them.
+fn overrides(set: &[&str]) -> Vec<String> {
+    set.iter().map(|s| s.to_string()).collect()
 }
 
 #[test]
