@@ -15,6 +15,7 @@ pub mod mesh;
 pub mod models;
 pub mod neighbors;
 pub mod operators;
+pub mod oscillation;
 pub mod particles;
 pub mod plot;
 pub mod pressure;

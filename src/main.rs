@@ -100,6 +100,25 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
+    /// Release a free drop as a spheroid and compare its l = 2 oscillation with Rayleigh's
+    /// period and Lamb's viscous decay (the dynamic check of the calibrated surface tension).
+    Oscillate {
+        /// Volume-equivalent drop radius [l0].
+        #[arg(long, default_value_t = 10.0)]
+        radius: f64,
+        /// Aspect ratio c/a of the released spheroid (c along z).
+        #[arg(long, default_value_t = 1.2)]
+        aspect: f64,
+        /// Steps of 0.01 ms.
+        #[arg(long, default_value_t = 2000)]
+        steps: u64,
+        /// Also print the deformation D every N steps.
+        #[arg(long, value_name = "N")]
+        every: Option<u64>,
+        /// Override a scenario value, e.g. --set wetting.force_spread=2.1 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
     /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
     /// writes sweep.csv, sweep.md and sweep.png.
     Sweep(nureru::sweep::SweepArgs),
@@ -167,6 +186,13 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             println!("{}", nureru::report::write_report(&run_dir)?.display());
             Ok(ExitCode::SUCCESS)
         }
+        Command::Oscillate {
+            radius,
+            aspect,
+            steps,
+            every,
+            set,
+        } => oscillate(radius, aspect, steps, every, &set),
         Command::Calibrate {
             radius,
             steps,
@@ -292,4 +318,65 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             })
         }
     }
+}
+
+/// `nureru oscillate`: the spheroid's turning points, period and decay against theory.
+fn oscillate(
+    radius: f64,
+    aspect: f64,
+    steps: u64,
+    every: Option<u64>,
+    set: &[String],
+) -> Result<ExitCode> {
+    use nureru::oscillation;
+    if !(2.0..=30.0).contains(&radius) {
+        anyhow::bail!("--radius must be in [2, 30] l0, got {radius}");
+    }
+    if !(aspect > 1.0 && aspect <= 2.0) {
+        anyhow::bail!("--aspect must be in (1, 2], got {aspect}");
+    }
+    if every == Some(0) {
+        anyhow::bail!("--every must be at least 1 step");
+    }
+    let sc = oscillation::spheroid_scenario(radius, aspect, steps, set)?;
+    let o = oscillation::oscillate(sc, true)?;
+    if let Some(n) = every {
+        println!("  t [ms]  D");
+        for (t, d) in o.series.iter().step_by(n as usize) {
+            println!("{:8.3}  {d:+.5}", 1e3 * t);
+        }
+    }
+    let ms = |t: f64| format!("{:.3} ms", 1e3 * t);
+    println!(
+        "{} particles, R = {:.2} l0, released at D = {:+.4}",
+        o.particles,
+        o.radius / 1.0e-4,
+        o.series[0].1
+    );
+    for tp in &o.turning_points {
+        println!(
+            "  turning point at {}: D = {:+.4}",
+            ms(tp.time),
+            tp.deformation
+        );
+    }
+    println!("Rayleigh l = 2 period: {}", ms(o.rayleigh_period));
+    match o.period() {
+        Some(p) => println!(
+            "measured period:       {} ({:+.1} %; effective surface tension {:.2} γ_l)",
+            ms(p),
+            100.0 * (p / o.rayleigh_period - 1.0),
+            (o.rayleigh_period / p).powi(2)
+        ),
+        None => println!("measured period:       fewer than three turning points; run longer"),
+    }
+    println!("Lamb l = 2 decay rate: {:.2} 1/s", o.lamb_decay_rate);
+    match o.decay_rate() {
+        Some(k) => println!(
+            "measured decay rate:   {k:.2} 1/s ({:.1}× Lamb's)",
+            k / o.lamb_decay_rate
+        ),
+        None => println!("measured decay rate:   fewer than three swings; run longer"),
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -223,6 +223,44 @@ fn hemisphere_off_origin_and_sphere_counts() {
     );
 }
 
+#[test]
+fn ellipsoid_selects_the_lattice_points_inside_it() {
+    // Equal semi-axes: exactly the sphere's points.
+    let shape = |body: &str| {
+        ONE_BOX.replace(
+            "type = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [5.0e-4, 3.0e-4, 2.0e-4]",
+            body,
+        )
+    };
+    let sphere = build(&shape(
+        "type = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3",
+    ));
+    let round = build(&shape(
+        "type = \"ellipsoid\"\ncenter = [0.0, 0.0, 0.0]\nsemi_axes = [1.0e-3, 1.0e-3, 1.0e-3]",
+    ));
+    assert_eq!(round.particles.n_fluid(), sphere.particles.n_fluid());
+    // A spheroid 8 × 8 × 12.5 l0: as many points as its volume 4/3 π a b c / l0³ = 3,351
+    // within 1 %, reaching ±12 l0 along z but only ±7 l0 along x, and symmetric.
+    let sim = build(&shape(
+        "type = \"ellipsoid\"\ncenter = [0.0, 0.0, 0.0]\nsemi_axes = [8.0e-4, 8.0e-4, 12.5e-4]",
+    ));
+    let pos = of_kind(&sim, Kind::Fluid);
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * 8.0 * 8.0 * 12.5;
+    assert!(
+        (pos.len() as f64 / volume - 1.0).abs() < 0.01,
+        "{} points against {volume:.0}",
+        pos.len()
+    );
+    let extent = |a: usize| {
+        pos.iter()
+            .map(|p| (p[a] / 1.0e-4).round().abs())
+            .fold(0.0, f64::max)
+    };
+    assert_eq!((extent(0), extent(1), extent(2)), (7.0, 7.0, 12.0));
+    let mean: Vec3 = pos.iter().sum::<Vec3>() / pos.len() as f64;
+    assert!(mean.norm() < 1e-12, "{mean:?}");
+}
+
 /// Counts of solid particles of an open (or closed) tank around inner lattice extents
 /// `n` (points per axis), with `w` wall and `d` dummy layers.
 fn tank_counts(n: [i64; 3], w: i64, d: i64, closed: bool) -> (usize, usize) {

@@ -313,6 +313,21 @@ fn negative_density_names_key_and_line() {
 }
 
 #[test]
+fn non_positive_ellipsoid_axis_names_key_and_line() {
+    let text = BASE.replace(
+        "type = \"box\"\nmin = [0.0, 0.0, 0.0]\nmax = [5.0e-4, 5.0e-4, 5.0e-4]\n",
+        "type = \"ellipsoid\"\ncenter = [2.0e-4, 2.0e-4, 3.0e-4]\nsemi_axes = [2.0e-4, 0.0, 2.0e-4]\n",
+    );
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert_names(
+        &e,
+        "geometry[0].semi_axes",
+        line_of(&text, "semi_axes =", 1),
+    );
+}
+
+#[test]
 fn bad_value_in_second_geometry_block_names_index_and_line() {
     let text = BASE.replace("count = [10, 10]", "count = [10, 0]");
     let e = parse_err(&text);

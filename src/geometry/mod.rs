@@ -1,11 +1,12 @@
 //! Initial particles from scenario shapes, on the global cubic lattice `l0·(i, j, k)`.
 //!
-//! Fluid shapes (box, sphere, hemisphere, cap) select lattice points; solids (plate, tank) put
-//! `wall_layers` wall layers next to the fluid space and `dummy_layers` dummy layers behind
-//! them (METHOD §4.6), optionally rotated as a rigid body. Overlapping fluid shapes merge;
-//! fluid overlapping a solid is an error: each particle stands for a cube of side l0, and a
-//! fluid particle overlaps a solid particle when their max-norm (Chebyshev) distance,
-//! measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is fine).
+//! Fluid shapes (box, sphere, ellipsoid, hemisphere, cap) select lattice points; solids
+//! (plate, tank) put `wall_layers` wall layers next to the fluid space and `dummy_layers`
+//! dummy layers behind them (METHOD §4.6), optionally rotated as a rigid body. Overlapping
+//! fluid shapes merge; fluid overlapping a solid is an error: each particle stands for a cube
+//! of side l0, and a fluid particle overlaps a solid particle when their max-norm (Chebyshev)
+//! distance, measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is
+//! fine).
 
 use crate::particles::{Kind, Vec3};
 use crate::scenario::{Geometry, Rotation, Scenario};
@@ -79,6 +80,14 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
             out
         }
         Geometry::Sphere { center, radius } => ball(v3(center), *radius, l0, |_| true),
+        Geometry::Ellipsoid { center, semi_axes } => {
+            let c = v3(center);
+            let s = v3(semi_axes);
+            // The ellipsoid in lattice units is the unit ball of p ↦ (p − c) ⊘ s.
+            ball(c, s.max(), l0, |p| {
+                ((p - c).component_div(&s)).norm_squared() < 1.0 - EPS
+            })
+        }
         Geometry::Hemisphere { center, radius } => {
             let c = v3(center);
             ball(c, *radius, l0, |p| p.z >= c.z - EPS * l0)
@@ -250,7 +259,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     if fluid_keys.is_empty() {
         return Err((
             "geometry".into(),
-            "the scenario has no fluid: add a box, sphere, hemisphere or cap".into(),
+            "the scenario has no fluid: add a box, sphere, ellipsoid, hemisphere or cap".into(),
         ));
     }
     // Fluid overlaps a solid when its cube meets a solid particle's cube: max-norm distance

@@ -211,6 +211,14 @@ pub enum Geometry {
         /// Radius [m].
         radius: f64,
     },
+    /// Fluid ellipsoid: lattice points with `Σ ((p − center)_a / semi_axes_a)² < 1` (axes along
+    /// x, y, z), e.g. a drop deformed into its l = 2 mode (`nureru oscillate`).
+    Ellipsoid {
+        /// Centre [m].
+        center: [f64; 3],
+        /// Semi-axes along x, y and z [m].
+        semi_axes: [f64; 3],
+    },
     /// Fluid hemisphere on a plane: `|p - c| < radius` and `p.z ≥ c.z` (METHOD §10.1: 2,222
     /// particles for radius 10 l0 centred on a lattice point).
     Hemisphere {

@@ -218,6 +218,15 @@ pub fn validate(sc: &Scenario) -> Check {
                 finite3(&format!("{key}.center"), center)?;
                 positive(&format!("{key}.radius"), *radius)?;
             }
+            Geometry::Ellipsoid { center, semi_axes } => {
+                finite3(&format!("{key}.center"), center)?;
+                if !semi_axes.iter().all(|s| s.is_finite() && *s > 0.0) {
+                    return Err((
+                        format!("{key}.semi_axes"),
+                        format!("must be positive along x, y and z, got {semi_axes:?}"),
+                    ));
+                }
+            }
             Geometry::Cap {
                 base_center,
                 contact_angle_deg,

@@ -1,0 +1,40 @@
+//! The free drop's l = 2 oscillation against Rayleigh (1879): the dynamic check of the
+//! calibrated surface tension (`nureru oscillate`, `src/oscillation.rs`).
+
+use nureru::oscillation::{Oscillation, oscillate, spheroid_scenario};
+
+fn released(radius_l0: f64, steps: u64) -> Oscillation {
+    let sc = spheroid_scenario(radius_l0, 1.2, steps, &[]).expect("scenario");
+    oscillate(sc, false).expect("the drop stays stable")
+}
+
+fn period_error(o: &Oscillation) -> f64 {
+    let p = o.period().expect("at least three turning points");
+    p / o.rayleigh_period - 1.0
+}
+
+/// A water drop of R = 10 l0 (1 mm) released as a c/a = 1.2 spheroid oscillates with
+/// Rayleigh's l = 2 period 2π √(ρR³/8γ) = 8.23 ms within ±10 % (measured −7.3 % on
+/// 2026-12-18: the calibrated force is 1.16 γ_l stiff for this mode), and coarser drops are
+/// further off: R = 6 l0 gives −23 %, so the period converges towards Rayleigh's with
+/// resolution (R = 8 l0: −14 %, R = 13 l0: −3 %, README *Diagnostics*).
+#[test]
+fn a_released_spheroid_oscillates_at_the_rayleigh_period() {
+    let fine = released(10.0, 2000);
+    let e_fine = period_error(&fine);
+    assert!(
+        e_fine.abs() <= 0.10,
+        "R = 10 l0: period {:.3} ms against Rayleigh's {:.3} ms ({:+.1} %)",
+        1e3 * fine.period().unwrap(),
+        1e3 * fine.rayleigh_period,
+        100.0 * e_fine
+    );
+    let coarse = released(6.0, 1000);
+    let e_coarse = period_error(&coarse);
+    assert!(
+        e_coarse.abs() > e_fine.abs(),
+        "no convergence: R = 6 l0 {:+.1} %, R = 10 l0 {:+.1} %",
+        100.0 * e_coarse,
+        100.0 * e_fine
+    );
+}
