@@ -155,8 +155,9 @@ pub fn free_drop(
         .map_or(0.0, |w| w.gamma_l);
     let relaxed_factor = sc.wetting.calibration_relaxed;
     let steps = sc.numerics.steps.unwrap_or(0);
-    let mut sim =
-        Simulation::new(sc).map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?;
+    // The run's geometry and dt checks (a dt above a stability limit names the limit).
+    let (mut sim, _) =
+        crate::run::prepare(sc, false).map_err(|e| FreeDropError::Build(e.to_string()))?;
     let (l0, n) = (sim.radii.l0, sim.particles.n_fluid());
     let r_eq = (3.0 * n as f64 / (4.0 * std::f64::consts::PI)).cbrt() * l0;
     let bar = if progress {

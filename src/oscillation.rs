@@ -181,8 +181,10 @@ pub fn oscillate(sc: Scenario, progress: bool) -> Result<Oscillation, FreeDropEr
     let liquid = sc.liquid();
     let steps = sc.numerics.steps.unwrap_or(0);
     let dt = sc.numerics.dt;
-    let mut sim =
-        Simulation::new(sc).map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?;
+    // The run's checks: geometry errors name their key, a dt above the capillary or viscous
+    // limit is refused with the limit (unless `numerics.allow_unstable_dt`).
+    let (mut sim, _) =
+        crate::run::prepare(sc, false).map_err(|e| FreeDropError::Build(e.to_string()))?;
     let (l0, n) = (sim.radii.l0, sim.particles.n_fluid());
     let radius = (3.0 * n as f64 / (4.0 * PI)).cbrt() * l0;
     let bar = if progress {

@@ -38,3 +38,16 @@ fn a_released_spheroid_oscillates_at_the_rayleigh_period() {
         100.0 * e_fine
     );
 }
+
+/// A time step above the capillary limit is refused before the first step, naming the limit
+/// (the checks of `nureru run`), instead of a drop that blows up at step 1.
+#[test]
+fn an_unstable_time_step_is_refused_with_its_limit() {
+    let sc = spheroid_scenario(10.0, 1.2, 10, &["numerics.dt=2e-4".to_string()]).unwrap();
+    let e = oscillate(sc, false).expect_err("dt = 0.2 ms is above the capillary limit");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("capillary limit 4.676e-5"),
+        "names the limit: {msg}"
+    );
+}
