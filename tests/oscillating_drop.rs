@@ -14,10 +14,10 @@ fn period_error(o: &Oscillation) -> f64 {
 }
 
 /// A water drop of R = 10 l0 (1 mm) released as a c/a = 1.2 spheroid oscillates with
-/// Rayleigh's l = 2 period 2π √(ρR³/8γ) = 8.23 ms within ±10 % (measured −7.3 % on
-/// 2026-12-18: the calibrated force is 1.16 γ_l stiff for this mode), and coarser drops are
+/// Rayleigh's l = 2 period 2π √(ρR³/8γ) = 8.23 ms within ±10 % (measured −7.5 % on
+/// 2026-12-18: the calibrated force is 1.17 γ_l stiff for this mode), and coarser drops are
 /// further off: R = 6 l0 gives −29.5 %, so the period converges towards Rayleigh's with
-/// resolution (R = 8 l0: −14 %, R = 13 l0: −3 %, README *Diagnostics*).
+/// resolution (R = 8 l0: −14 %, R = 13 l0: −2.9 %; README, *Wetting and contact angles*).
 #[test]
 fn a_released_spheroid_oscillates_at_the_rayleigh_period() {
     let fine = released(10.0, 2000);
