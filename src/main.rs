@@ -99,6 +99,9 @@ enum Command {
         /// Override a scenario value, e.g. --set wetting.calibration_relaxed=1 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Run even when dt exceeds a stability limit.
+        #[arg(long)]
+        allow_unstable_dt: bool,
     },
     /// Release a free drop as a spheroid and compare its l = 2 oscillation with Rayleigh's
     /// period and Lamb's viscous decay (the dynamic check of the calibrated surface tension).
@@ -118,6 +121,9 @@ enum Command {
         /// Override a scenario value, e.g. --set wetting.force_spread=2.1 (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Run even when dt exceeds a stability limit.
+        #[arg(long)]
+        allow_unstable_dt: bool,
     },
     /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
     /// writes sweep.csv, sweep.md and sweep.png.
@@ -192,14 +198,23 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             steps,
             every,
             set,
-        } => oscillate(radius, aspect, steps, every, &set),
+            allow_unstable_dt,
+        } => oscillate(
+            radius,
+            aspect,
+            steps,
+            every,
+            &with_allow(set, allow_unstable_dt),
+        ),
         Command::Calibrate {
             radius,
             steps,
             average_from,
             every,
             set,
+            allow_unstable_dt,
         } => {
+            let set = with_allow(set, allow_unstable_dt);
             if !(2.0..=30.0).contains(&radius) {
                 anyhow::bail!("--radius must be in [2, 30] l0, got {radius}");
             }
@@ -379,4 +394,12 @@ fn oscillate(
         None => println!("measured decay rate:   fewer than three swings; run longer"),
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The `--set` overrides, plus `numerics.allow_unstable_dt = true` for `--allow-unstable-dt`.
+fn with_allow(mut set: Vec<String>, allow_unstable_dt: bool) -> Vec<String> {
+    if allow_unstable_dt {
+        set.push("numerics.allow_unstable_dt=true".into());
+    }
+    set
 }
