@@ -15,9 +15,10 @@ fn period_error(o: &Oscillation) -> f64 {
 
 /// A water drop of R = 10 l0 (1 mm) released as a c/a = 1.2 spheroid oscillates with
 /// Rayleigh's l = 2 period 2π √(ρR³/8γ) = 8.23 ms within ±10 % (measured −7.5 % on
-/// 2026-12-18: the calibrated force is 1.17 γ_l stiff for this mode), and coarser drops are
-/// further off: R = 6 l0 gives −29.5 %, so the period converges towards Rayleigh's with
-/// resolution (R = 8 l0: −14 %, R = 13 l0: −2.9 %; README, *Wetting and contact angles*).
+/// 2026-12-18: the calibrated force is 1.17 γ_l stiff for this mode), and the coarser
+/// R = 6 l0 drop is stiffer still (−29.5 %). The effective surface tension falls with R/l0
+/// (R = 8, 13, 16 l0: −14 %, −2.9 %, +7.7 %; README, *Wetting and contact angles*), so this
+/// pins the resolution trend, not a convergence.
 #[test]
 fn a_released_spheroid_oscillates_at_the_rayleigh_period() {
     let fine = released(10.0, 2000);
@@ -33,7 +34,7 @@ fn a_released_spheroid_oscillates_at_the_rayleigh_period() {
     let e_coarse = period_error(&coarse);
     assert!(
         e_coarse.abs() > e_fine.abs(),
-        "no convergence: R = 6 l0 {:+.1} %, R = 10 l0 {:+.1} %",
+        "the coarser drop is not stiffer: R = 6 l0 {:+.1} %, R = 10 l0 {:+.1} %",
         100.0 * e_coarse,
         100.0 * e_fine
     );
