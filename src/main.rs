@@ -96,12 +96,8 @@ enum Command {
         /// the spurious currents grow).
         #[arg(long, value_name = "N")]
         every: Option<u64>,
-        /// Override a scenario value, e.g. --set wetting.calibration_relaxed=1 (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Run even when dt exceeds a stability limit.
-        #[arg(long)]
-        allow_unstable_dt: bool,
+        #[command(flatten)]
+        drop: DropOverrides,
     },
     /// Release a free drop as a spheroid and compare its l = 2 oscillation with Rayleigh's
     /// period and Lamb's viscous decay (the dynamic check of the calibrated surface tension).
@@ -118,16 +114,35 @@ enum Command {
         /// Also print the deformation D every N steps.
         #[arg(long, value_name = "N")]
         every: Option<u64>,
-        /// Override a scenario value, e.g. --set wetting.force_spread=2.1 (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Run even when dt exceeds a stability limit.
-        #[arg(long)]
-        allow_unstable_dt: bool,
+        #[command(flatten)]
+        drop: DropOverrides,
     },
     /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
     /// writes sweep.csv, sweep.md and sweep.png.
     Sweep(nureru::sweep::SweepArgs),
+}
+
+/// The scenario overrides `nureru calibrate` and `nureru oscillate` share.
+#[derive(clap::Args)]
+struct DropOverrides {
+    /// Override a scenario value, e.g. --set wetting.force_spread=2.1 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// Run even when dt exceeds a stability limit.
+    #[arg(long)]
+    allow_unstable_dt: bool,
+}
+
+impl DropOverrides {
+    /// The `--set` overrides, plus `numerics.allow_unstable_dt = true` for
+    /// `--allow-unstable-dt`.
+    fn into_set(self) -> Vec<String> {
+        let mut set = self.set;
+        if self.allow_unstable_dt {
+            set.push("numerics.allow_unstable_dt=true".into());
+        }
+        set
+    }
 }
 
 #[derive(Subcommand)]
@@ -197,24 +212,16 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             aspect,
             steps,
             every,
-            set,
-            allow_unstable_dt,
-        } => oscillate(
-            radius,
-            aspect,
-            steps,
-            every,
-            &with_allow(set, allow_unstable_dt),
-        ),
+            drop,
+        } => oscillate(radius, aspect, steps, every, &drop.into_set()),
         Command::Calibrate {
             radius,
             steps,
             average_from,
             every,
-            set,
-            allow_unstable_dt,
+            drop,
         } => {
-            let set = with_allow(set, allow_unstable_dt);
+            let set = drop.into_set();
             if !(2.0..=30.0).contains(&radius) {
                 anyhow::bail!("--radius must be in [2, 30] l0, got {radius}");
             }
@@ -394,12 +401,4 @@ fn oscillate(
         None => println!("measured decay rate:   fewer than three swings; run longer"),
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The `--set` overrides, plus `numerics.allow_unstable_dt = true` for `--allow-unstable-dt`.
-fn with_allow(mut set: Vec<String>, allow_unstable_dt: bool) -> Vec<String> {
-    if allow_unstable_dt {
-        set.push("numerics.allow_unstable_dt=true".into());
-    }
-    set
 }
