@@ -1,7 +1,8 @@
 //! Criterion benchmarks: neighbour search, PPE assembly, PPE solve and a full time step on (a) the 3-D dam break at
 //! about 50,000 fluid particles and (b) `droplet-paper` (2,222 fluid + 40,000 wall/dummy).
 //! After each group the mean split of a step (neighbours / explicit / PPE assembly / PPE
-//! solve / correction) and the PCG iterations are printed.
+//! solve / correction) and the PCG iterations are printed. `frames` times the write of one
+//! frame of the paper's glass drop, uncompressed (the default) and at zlib level 1.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nureru::pressure::pcg;
@@ -123,7 +124,46 @@ fn bench_wetting(c: &mut Criterion) {
     g.finish();
 }
 
+/// One `.vtu` frame of the paper's glass drop (2,222 particles: positions, velocity,
+/// pressure, id) at `output.zlib_level` 0 (the default) and 1 (the default until 2026-12-21).
+fn bench_frames(c: &mut Criterion) {
+    use nureru::io::vtu::{Field, FieldData, write_vtu_with_level};
+    let sim = case("glass", &[]);
+    let nf = sim.particles.n_fluid();
+    let p = &sim.particles;
+    let pts: Vec<[f64; 3]> = p.pos[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
+    let vel: Vec<[f64; 3]> = p.vel[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
+    let id: Vec<i32> = p.id[..nf].iter().map(|&i| i as i32).collect();
+    let fields = [
+        Field {
+            name: "velocity",
+            data: FieldData::Vector(&vel),
+        },
+        Field {
+            name: "pressure",
+            data: FieldData::Scalar(&p.press[..nf]),
+        },
+        Field {
+            name: "id",
+            data: FieldData::Int(&id),
+        },
+    ];
+    let dir = std::env::temp_dir().join(format!("nureru-bench-frames-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut g = c.benchmark_group("frames");
+    g.sample_size(20).measurement_time(Duration::from_secs(4));
+    for level in [0u32, 1] {
+        let path = dir.join(format!("glass_{level}.vtu"));
+        g.bench_function(format!("glass-zlib{level}"), |b| {
+            b.iter(|| write_vtu_with_level(&path, &pts, &fields, level).expect("write"))
+        });
+    }
+    g.finish();
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 fn benches(c: &mut Criterion) {
+    bench_frames(c);
     bench_wetting(c);
     // The same glass drop split into phases (natsume, from its initial hemisphere).
     bench_case(c, "glass-phases", "glass", &[]);

@@ -291,6 +291,20 @@ fn impossible_wall_collision_distance_names_key_and_line() {
 }
 
 #[test]
+fn out_of_range_zlib_level_names_key_and_line() {
+    let text = format!("{BASE}\n[output]\nzlib_level = 12\n");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
+    assert_names(&e, "output.zlib_level", line_of(&text, "zlib_level =", 1));
+    assert!(e.to_string().contains("12"), "{e}");
+    // A negative level is a type error (the level is unsigned), at the same key and line.
+    let text = format!("{BASE}\n[output]\nzlib_level = -1\n");
+    let e = parse_err(&text);
+    assert!(matches!(e, ScenarioError::Parse { .. }), "{e:?}");
+    assert_names(&e, "output.zlib_level", line_of(&text, "zlib_level =", 1));
+}
+
+#[test]
 fn zero_dt_names_key_and_line() {
     let text = BASE.replace("dt = 1.0e-5", "dt = 0.0");
     let e = parse_err(&text);

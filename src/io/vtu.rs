@@ -24,11 +24,17 @@ use vtkio::xml::Compressor;
 
 use super::{IoError, write_atomic, write_atomic_with};
 
-/// zlib level used by [`write_vtu`]. Level 1 wrote a 200 000-particle frame
-/// about twice as fast as the zlib default (6), for a file about 13% larger:
-/// the regular cell arrays shrink to almost nothing at any level, while
-/// floating-point particle data compress little at any level.
-pub const DEFAULT_ZLIB_LEVEL: u32 = 1;
+/// zlib level used by [`write_vtu`] and by the frames of a run (`output.zlib_level`):
+/// 0, uncompressed base64 binary.
+///
+/// vtkio feeds its zlib encoder one value at a time, so compression costs far more than
+/// zlib itself does: a frame of 2,222 particles with six fields took 3.0 ms uncompressed
+/// against 20.8 ms at level 1 and 28.3 ms at level 6, and one of 50,000 particles 44 ms
+/// against 466 ms and 702 ms, for files 1.57× and 1.68× smaller (medians of five writes,
+/// 2026-12-21; `cargo bench --bench step -- frames` times the first case). The cell arrays
+/// shrink to almost nothing at any level, while floating-point particle data compress
+/// little at any level, so the files gain little for a 7–10× slower write.
+pub const DEFAULT_ZLIB_LEVEL: u32 = 0;
 
 /// The values of one point-data array, borrowed from the caller.
 #[derive(Debug, Clone, Copy)]
@@ -75,7 +81,7 @@ pub struct VtuData {
 }
 
 /// Write an XML UnstructuredGrid (`.vtu`) with one Vertex cell per point and
-/// the given fields as point data, zlib-compressed at [`DEFAULT_ZLIB_LEVEL`].
+/// the given fields as point data, at zlib level [`DEFAULT_ZLIB_LEVEL`] (uncompressed).
 ///
 /// Every field must have exactly `points.len()` entries and a non-empty name
 /// that is unique among `fields`; otherwise an error is returned and nothing is
@@ -377,7 +383,7 @@ mod tests {
                 data: FieldData::Int(&kind),
             },
         ];
-        write_vtu(&path, &points, &fields).unwrap();
+        write_vtu_with_level(&path, &points, &fields, 1).unwrap();
 
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(text.contains("type=\"UnstructuredGrid\""));

@@ -301,6 +301,9 @@ pub struct OutputSpec {
     pub series_every: u64,
     /// Per-particle fields in frames.
     pub fields: Vec<String>,
+    /// zlib level of the frames: 0 = uncompressed (default, the fastest write), 1–9 =
+    /// compressed, smaller and slower ([`crate::io::vtu::DEFAULT_ZLIB_LEVEL`] tells by how much).
+    pub zlib_level: u32,
     /// `[output.mesh]`: reconstruct the liquid surface of every frame during the run into
     /// `meshes/fluid_NNNNNN.{ply,obj}` (an empty table takes every default from l0).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -424,6 +427,7 @@ impl Default for OutputSpec {
             frame_interval: 0.0,
             series_every: 10,
             fields: FIELD_NAMES.iter().map(|s| s.to_string()).collect(),
+            zlib_level: crate::io::vtu::DEFAULT_ZLIB_LEVEL,
             mesh: None,
         }
     }

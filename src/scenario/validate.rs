@@ -287,6 +287,15 @@ pub fn validate(sc: &Scenario) -> Check {
     if sc.output.series_every == 0 {
         return Err(("output.series_every".into(), "must be ≥ 1".into()));
     }
+    if sc.output.zlib_level > 9 {
+        return Err((
+            "output.zlib_level".into(),
+            format!(
+                "must be 0 (uncompressed) to 9 (got {})",
+                sc.output.zlib_level
+            ),
+        ));
+    }
     if let Some(m) = &sc.output.mesh {
         m.resolve(sc.numerics.l0)
             .map_err(|e| ("output.mesh".to_string(), e.to_string()))?;
