@@ -32,9 +32,9 @@ use super::{IoError, write_atomic, write_atomic_with};
 /// against 20.8 ms at level 1 and 28.3 ms at level 6, and one of 50,000 particles 44 ms
 /// against 466 ms and 702 ms (medians of five writes, 2026-12-21; `cargo bench --bench step
 /// -- frames` times the first case). Level 1 made the files 1.57× (2,222) and 1.60× (50,000)
-/// smaller, level 6 1.66× and 1.68×. The cell arrays
-/// shrink to almost nothing at any level, while floating-point particle data compress
-/// little at any level, so the files gain little for a 7–10× slower write.
+/// smaller, level 6 1.66× and 1.68×. The cell arrays shrink to almost nothing at any level,
+/// while floating-point particle data compress little at any level, so the files gain little
+/// for a write 4.5–10.6× slower at level 1.
 pub const DEFAULT_ZLIB_LEVEL: u32 = 0;
 
 /// The values of one point-data array, borrowed from the caller.

@@ -433,8 +433,6 @@ struct Frames {
     dir: PathBuf,
     pvd: PvdWriter,
     fields: Vec<String>,
-    /// `output.zlib_level`.
-    zlib_level: u32,
     count: usize,
     last: Option<f64>,
     /// `[output.mesh]` and l0, when frames are meshed during the run.
@@ -448,7 +446,6 @@ impl Frames {
         let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
         let kind: Vec<i32> = p.kind[nf..].iter().map(|k| k.code()).collect();
         let id: Vec<i32> = p.id[nf..].iter().map(|&i| i as i32).collect();
-        let level = sim.scenario.output.zlib_level;
         vtu::write_vtu_with_level(
             &dir.join("frames/solid.vtu"),
             &pts,
@@ -462,13 +459,12 @@ impl Frames {
                     data: vtu::FieldData::Int(&id),
                 },
             ],
-            level,
+            sim.scenario.output.zlib_level,
         )?;
         Ok(Self {
             dir: dir.to_path_buf(),
             pvd: PvdWriter::new(dir.join("run.pvd")),
             fields: sim.scenario.output.fields.clone(),
-            zlib_level: level,
             count: 0,
             last: None,
             mesh: (sim.scenario.output.mesh.clone()).map(|m| (m, sim.radii.l0)),
@@ -551,7 +547,8 @@ impl Frames {
             });
         }
         let name = format!("frames/fluid_{:06}.vtu", self.count);
-        vtu::write_vtu_with_level(&self.dir.join(&name), &pts, &fields, self.zlib_level)?;
+        let level = sim.scenario.output.zlib_level;
+        vtu::write_vtu_with_level(&self.dir.join(&name), &pts, &fields, level)?;
         if let Some((params, l0)) = &self.mesh {
             self.write_mesh(&pts, params, *l0, &name)?;
         }
