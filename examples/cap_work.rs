@@ -4,7 +4,7 @@
 //! angle 30–150°, next to the continuum value cos θ_Y − cos θ, and each column's preferred
 //! angle (where Q turns from negative to positive).
 //!
-//! `cargo run --release --example cap_work -- [natsume|kondo|readings] [key=value ...]` with
+//! `cargo run --release --example cap_work -- [natsume|kondo|readings|dry-wet] [key=value ...]` with
 //! keys of the `[wetting]` table that change the force (`heaviside_width`, `smooth_curvature`,
 //! `r_wn`, `re_st`, ...).
 //!
@@ -13,8 +13,13 @@
 //! and without the wall-normal projection of eq. (32), each with eq. (37) along F_i or along
 //! n^in with F_i·n^in (`(F.n)n`, its first line: `eq37_direction = "normal"`), and prints
 //! each one's preferred angles (METHOD A9 is `solid / liquid / solid`, projected, along F_i:
-//! the `natsume` model).
+//! the `natsume` model). `dry-wet` does the same with F^s and F^sl each over all solid
+//! neighbours, the dry ones (outside the drop's base circle) or the wetted ones (under it),
+//! F^l over liquid, solid or both: a reading where the solid's energies can pull the contact
+//! line along the wall (γ_s ahead of it, γ_sl behind it), which on a flat wall they cannot
+//! when F^s and F^sl sum over the whole solid.
 use nureru::models::surface_tension::classify::{Local, WetClass};
+use nureru::models::surface_tension::kondo2007::g;
 use nureru::models::surface_tension::natsume2022::{
     Energies, along_normal_part, combine, heaviside,
 };
@@ -31,6 +36,10 @@ enum Set {
     Liquid,
     Solid,
     Both,
+    /// Solid neighbours not under the drop (outside the base radius).
+    Dry,
+    /// Solid neighbours under the drop.
+    Wet,
 }
 
 impl Set {
@@ -41,17 +50,52 @@ impl Set {
             Set::Liquid => "liquid",
             Set::Solid => "solid",
             Set::Both => "both",
+            Set::Dry => "dry",
+            Set::Wet => "wet",
         }
     }
 
-    /// Σ g e_ij over the set (I4), from the classification's two sums.
-    fn sum(self, l: &Local) -> Vec3 {
+    /// Σ g e_ij over the set (I4), from the classification's two sums and the (dry, wet)
+    /// split of the solid sum.
+    fn sum(self, l: &Local, (dry, wet): DryWet) -> Vec3 {
         match self {
             Set::Liquid => l.s_l,
             Set::Solid => l.s_w,
             Set::Both => l.s_l + l.s_w,
+            Set::Dry => dry,
+            Set::Wet => wet,
         }
     }
+}
+
+/// (dry, wet) solid sums of one liquid particle.
+type DryWet = (Vec3, Vec3);
+
+/// The solid sum of every liquid particle of `cap` split into solid neighbours outside and
+/// inside the drop's base circle (dry and wetted solid).
+fn dry_wet_sums(cap: &CapOnPlate, re: f64) -> Vec<DryWet> {
+    let a2 = cap.base_radius * cap.base_radius;
+    (0..cap.n_fluid)
+        .map(|i| {
+            let p = cap.pos[i];
+            let (mut dry, mut wet) = (Vec3::zeros(), Vec3::zeros());
+            for (q, k) in cap.pos.iter().zip(&cap.kind).skip(cap.n_fluid) {
+                debug_assert!(*k != nureru::particles::Kind::Fluid);
+                let r = q - p;
+                let d = r.norm();
+                if d > re || d == 0.0 {
+                    continue;
+                }
+                let e = r * (g(d, 1.0, re) / d);
+                if q.x * q.x + q.y * q.y < a2 {
+                    wet += e;
+                } else {
+                    dry += e;
+                }
+            }
+            (dry, wet)
+        })
+        .collect()
 }
 
 /// One reading of eqs. (30)–(36): the sets of F^s, F^l and F^sl, whether eq. (32) keeps
@@ -67,13 +111,13 @@ struct Reading {
 
 impl Reading {
     /// F_i of eq. (36) for a wetting target (common scale K = 1), F^l for an outer particle.
-    fn force(&self, l: &Local, e: &Energies, alpha0: f64, dx: f64) -> Option<Vec3> {
+    fn force(&self, l: &Local, dw: DryWet, e: &Energies, alpha0: f64, dx: f64) -> Option<Vec3> {
         match l.class {
             WetClass::Target => {
                 let f = [
-                    self.s.sum(l) * e.gamma_s,
-                    self.l.sum(l) * e.gamma_l,
-                    self.sl.sum(l) * e.gamma_sl,
+                    self.s.sum(l, dw) * e.gamma_s,
+                    self.l.sum(l, dw) * e.gamma_l,
+                    self.sl.sum(l, dw) * e.gamma_sl,
                 ];
                 let h = heaviside(l.alpha_ratio(alpha0), dx);
                 let f = combine(f, &l.n_wall, h, self.projected);
@@ -90,16 +134,22 @@ impl Reading {
 }
 
 /// Preferred angles of every reading on solids of `youngs`, sorted by the largest miss.
-fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
-    let caps: Vec<(f64, CapOnPlate)> = cap_angles()
+fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
+    let caps: Vec<(f64, CapOnPlate, Vec<DryWet>)> = cap_angles()
         .into_iter()
-        .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, spec)))
+        .map(|t| {
+            let c = CapOnPlate::new(t, REFERENCE_RADIUS, spec);
+            let dw = dry_wet_sums(&c, spec.re_st);
+            (t, c, dw)
+        })
         .collect();
     let mut rows = Vec::new();
+    let dry_wet = [Set::Solid, Set::Dry, Set::Wet];
     for (projected, along_normal) in [(true, false), (false, false), (true, true), (false, true)] {
-        for s in Set::ALL {
+        for s in if split { &dry_wet[..] } else { &Set::ALL[..] } {
             for l in Set::ALL {
-                for sl in Set::ALL {
+                for sl in if split { &dry_wet[..] } else { &Set::ALL[..] } {
+                    let (s, sl) = (*s, *sl);
                     let r = Reading {
                         s,
                         l,
@@ -113,9 +163,17 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64]) {
                             let e = synthetic_energies(y);
                             let q: Vec<(f64, f64)> = caps
                                 .iter()
-                                .map(|(t, c)| {
+                                .map(|(t, c, dw)| {
                                     let f = c.eq37_forces(
-                                        |loc| r.force(loc, &e, c.alpha0(), spec.heaviside_width),
+                                        |i, loc| {
+                                            r.force(
+                                                loc,
+                                                dw[i],
+                                                &e,
+                                                c.alpha0(),
+                                                spec.heaviside_width,
+                                            )
+                                        },
                                         spec.smooth_curvature,
                                     );
                                     (*t, c.spreading_work(&f))
@@ -182,8 +240,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let spec: WettingSpec = table.try_into()?;
     let youngs = [30.0, 60.0, 90.0, 120.0, 150.0];
-    if model == "readings" {
-        scan_readings(&spec, &youngs);
+    if model == "readings" || model == "dry-wet" {
+        scan_readings(&spec, &youngs, model == "dry-wet");
         return Ok(());
     }
     println!("{model}: Q / (2π a² γ_l) for caps of angle θ (rows) on solids of Young angle θ_Y");

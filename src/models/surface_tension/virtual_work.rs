@@ -160,21 +160,21 @@ impl CapOnPlate {
         )
         .along_normal(spec.eq37_along_normal());
         // F^surf [N/m³] times V0 = l0³ = 1.
-        self.eq37_forces(|l| model.potential_force(l), spec.smooth_curvature)
+        self.eq37_forces(|_, l| model.potential_force(l), spec.smooth_curvature)
     }
 
-    /// Eq. (37) on the cap with F_i from `potential` (given each liquid particle's
+    /// Eq. (37) on the cap with F_i from `potential` (given each liquid particle's index and
     /// classification; `None` for no force), the curvature factor smoothed or not: how
     /// `examples/cap_work.rs` tries other readings of eqs. (30)–(36).
     pub fn eq37_forces(
         &self,
-        potential: impl Fn(&Local) -> Option<Vec3> + Sync,
+        potential: impl Fn(usize, &Local) -> Option<Vec3> + Sync,
         smooth_curvature: bool,
     ) -> Vec<Vec3> {
         ishii_sugii2012::forces(
             &self.locals,
             |i| self.locals[i].n_in(),
-            |i| potential(&self.locals[i]),
+            |i| potential(i, &self.locals[i]),
             |i| &self.all[i],
             &self.cloud(),
             (1.0, self.classifier.re_st),
