@@ -261,6 +261,9 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
         c.static_angle = s.unwrap_or(f64::NAN);
     }
     write_outputs(&dir, &cases, args.start)?;
+    // The sweep's own directory has no frames (each case has its own): drop the empty
+    // frames/ the output-directory helper made. `remove_dir` leaves a non-empty one alone.
+    let _ = std::fs::remove_dir(dir.join(crate::io::outdir::FRAMES_DIR));
     Ok((dir, cases))
 }
 
@@ -458,11 +461,12 @@ pub fn markdown(cases: &[Case], start: Start) -> String {
         let stats = errors(cases, m).map_or_else(
             || "no case settled".to_string(),
             |(mean, max)| {
+                let n = of_model.len() - failed.len();
+                let cases = if n == 1 { "case" } else { "cases" };
                 format!(
-                    "mean |relative error| {:.1} %, largest {:+.1} % over the {} settled cases",
+                    "mean |relative error| {:.1} %, largest {:+.1} % over the {n} settled {cases}",
                     100.0 * mean,
                     100.0 * max,
-                    of_model.len() - failed.len()
                 )
             },
         );
