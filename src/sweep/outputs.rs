@@ -142,3 +142,48 @@ pub fn markdown(cases: &[Case], start: Start) -> String {
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case(model: &str, young: f64, half: f64, status: &str) -> Case {
+        Case {
+            model: model.into(),
+            young,
+            half,
+            fit: half,
+            volume: half,
+            steps: 100,
+            wall_s: 1.0,
+            status: status.into(),
+            energy_ratios: (f64::NAN, f64::NAN),
+            static_angle: f64::NAN,
+        }
+    }
+
+    /// The per-model summary averages |θ/2 − θ_Y| / θ_Y over the settled cases only, keeps
+    /// the sign of the largest error, and lists the diverged cases apart.
+    #[test]
+    fn errors_count_settled_cases_only_and_keep_the_sign_of_the_largest() {
+        let cases = [
+            case("natsume", 50.0, 55.0, "equilibrium"), // +10 %
+            case("natsume", 100.0, 80.0, "completed"),  // −20 %
+            case("natsume", 150.0, 60.0, "diverged"),   // −60 %, not counted
+            case("kondo", 90.0, 99.0, "equilibrium"),   // +10 %
+        ];
+        let (mean, max) = errors(&cases, "natsume").expect("two settled cases");
+        assert!((mean - 0.15).abs() < 1e-12, "{mean}");
+        assert!((max + 0.20).abs() < 1e-12, "{max}");
+        let (mean, max) = errors(&cases, "kondo").expect("one settled case");
+        assert!((mean - 0.10).abs() < 1e-12 && (max - 0.10).abs() < 1e-12);
+        assert_eq!(errors(&cases[2..3], "natsume"), None);
+        let md = markdown(&cases, Start::Hemisphere);
+        assert!(
+            md.contains("- natsume: mean |relative error| 15.0 %, largest -20.0 % over the 2 settled cases; did not settle (diverged): 150°"),
+            "{md}"
+        );
+        assert!(md.contains("over the 1 settled case\n"), "{md}");
+        assert!(!md.contains("From a Young cap"), "{md}");
+    }
+}
