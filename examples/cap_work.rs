@@ -139,7 +139,12 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
         .into_iter()
         .map(|t| {
             let c = CapOnPlate::new(t, REFERENCE_RADIUS, spec);
-            let dw = dry_wet_sums(&c, spec.re_st);
+            // Only the dry-wet scan reads the split (a brute-force pass over the plate).
+            let dw = if split {
+                dry_wet_sums(&c, spec.re_st)
+            } else {
+                Vec::new()
+            };
             (t, c, dw)
         })
         .collect();
@@ -168,7 +173,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
                                         |i, loc| {
                                             r.force(
                                                 loc,
-                                                dw[i],
+                                                dw.get(i).copied().unwrap_or_default(),
                                                 &e,
                                                 c.alpha0(),
                                                 spec.heaviside_width,
