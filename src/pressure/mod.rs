@@ -6,4 +6,5 @@ pub mod amg;
 pub mod csr;
 pub mod pcg;
 pub mod pcg_halves;
+pub mod projection;
 pub mod tanaka_masunaga2010;

@@ -151,7 +151,7 @@ pub fn validate(sc: &Scenario) -> Check {
         }
     }
     match (p.gradient_form.as_str(), p.corrected_gradient) {
-        ("difference", _) | ("sum", false) => {}
+        ("difference", _) | ("sum", false) | ("consistent", _) => {}
         ("sum", true) => {
             return Err((
                 "pressure.gradient_form".into(),
@@ -163,7 +163,7 @@ pub fn validate(sc: &Scenario) -> Check {
         (other, _) => {
             return Err((
                 "pressure.gradient_form".into(),
-                format!("unknown form `{other}`; known: difference, sum"),
+                format!("unknown form `{other}`; known: difference, sum, consistent"),
             ));
         }
     }

@@ -2,25 +2,25 @@
 //! neighbours → surface-tension stage → explicit predictor → number density and free
 //! surface at r* → PPE → pressure correction → diagnostics.
 
-use crate::free_surface::DirichletTest;
 use crate::geometry;
-use crate::kernel::{Radii, weight};
+use crate::kernel::Radii;
 use crate::models::surface_tension::classify::WetClass;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
 use crate::operators::collision::Collision;
-use crate::operators::monaghan2000::Repulsion;
-use crate::operators::{Cloud, adjoint_gradient, iribe_nakaza2010, koshizuka_oka1996 as ko};
+use crate::operators::{Cloud, koshizuka_oka1996 as ko};
 use crate::particles::{Kind, Particles, Vec3};
 use crate::pressure::pcg;
-use crate::pressure::tanaka_masunaga2010::{self as tm, NO_ROW, Row, Source};
+use crate::pressure::tanaka_masunaga2010::NO_ROW;
 use crate::reduce;
 use crate::scenario::{Liquid, Scenario};
 use rayon::prelude::*;
 use std::time::Instant;
 
+mod consistent;
 mod guard;
 mod neighbours;
+mod pressure;
 mod stats;
 use neighbours::Candidates;
 pub use stats::{PpeInputs, PpeSystem, SimError, StepStats};
@@ -62,6 +62,9 @@ pub struct Simulation {
     candidates: Candidates,
     slot_of: Vec<u32>,
     row_of: Vec<u32>,
+    /// Outward unit normal of each solid particle (zero for fluid), for the consistent
+    /// projection's wall term.
+    solid_normal: Vec<Vec3>,
 }
 
 impl Simulation {
@@ -93,6 +96,7 @@ impl Simulation {
             candidates: Candidates::default(),
             slot_of: vec![NO_ROW; particles.len()],
             row_of: vec![NO_ROW; particles.len()],
+            solid_normal: Vec::new(),
             scenario,
             radii,
             grid,
@@ -107,6 +111,9 @@ impl Simulation {
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
         sim.forces = crate::models::from_scenario(&sim.scenario, &sim.radii)?;
+        if sim.scenario.pressure.gradient_form == "consistent" {
+            sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
+        }
         Ok(sim)
     }
 
@@ -195,6 +202,18 @@ impl Simulation {
         // 5. PPE at r*.
         let t = Instant::now();
         self.mark_pressure_walls(&dirichlet);
+        if self.scenario.pressure.gradient_form == "consistent" {
+            let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, dt);
+            st.solve_ms = ms(t);
+            st.ppe_iterations = info.iterations;
+            st.ppe_residual = info.residual;
+            st.ppe_rows = nrows;
+            st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
+            let t = Instant::now();
+            st.kinetic_gain_j = [predicted, collided, corrected];
+            self.record_fields(&n_star, &dirichlet);
+            return self.finish_step(st, saved, t, dt);
+        }
         let (a, b, rows) = self.assemble_ppe(&n_k, &dirichlet, dt);
         st.assembly_ms = ms(t);
         let t = Instant::now();
@@ -222,6 +241,17 @@ impl Simulation {
         let corrected = self.correct(dt);
         st.kinetic_gain_j = [predicted, collided, corrected];
         self.record_fields(&n_star, &dirichlet);
+        self.finish_step(st, saved, t, dt)
+    }
+
+    fn finish_step(
+        &mut self,
+        mut st: StepStats,
+        saved: (Vec<Vec3>, Vec<Vec3>, Vec<f64>),
+        t: Instant,
+        dt: f64,
+    ) -> Result<StepStats, SimError> {
+        let nf = self.particles.n_fluid();
         if let Err(e) = self.check_state(dt) {
             self.particles.pos[..nf].copy_from_slice(&saved.0);
             self.particles.vel[..nf].copy_from_slice(&saved.1);
@@ -385,179 +415,6 @@ impl Simulation {
             *x += d * dt;
         }
         gain
-    }
-
-    /// Step 4: Dirichlet flags (I3) of every listed particle at r*.
-    fn dirichlet_flags(&self, n_star: &[f64]) -> Vec<bool> {
-        let pp = &self.scenario.pressure;
-        let test = DirichletTest {
-            beta: pp.beta,
-            marrone: pp.marrone,
-            beta_low: pp.beta_low,
-            h: pp.marrone_h * self.radii.l0,
-        };
-        let (c, nl, r) = (self.cloud(), &self.nl, &self.radii);
-        (0..nl.len())
-            .into_par_iter()
-            .map(|s| {
-                test.is_dirichlet(
-                    nl.query[s] as usize,
-                    n_star[s],
-                    nl.near(s),
-                    &c,
-                    &r.nd,
-                    &r.grad,
-                )
-            })
-            .collect()
-    }
-
-    /// Step 5a: rows (non-Dirichlet listed particles), source terms and the matrix.
-    /// Walls that are Dirichlet (dry, above or beside the liquid) or out of reach carry no
-    /// pressure this step: they act as impermeable (Neumann) boundaries in the Laplacian and
-    /// the gradient instead of as P = 0 "gas" that would suck the liquid onto them.
-    fn mark_pressure_walls(&mut self, dirichlet: &[bool]) {
-        let mut pk = std::mem::take(&mut self.pressure_kind);
-        pk.clear();
-        pk.extend(
-            self.particles
-                .kind
-                .iter()
-                .map(|&k| if k == Kind::Wall { Kind::Dummy } else { k }),
-        );
-        for (s, &i) in self.nl.query.iter().enumerate() {
-            if self.particles.kind[i as usize] == Kind::Wall && !dirichlet[s] {
-                pk[i as usize] = Kind::Wall;
-            }
-        }
-        self.pressure_kind = pk;
-    }
-
-    /// After the solve, walls left without a positive pressure (clipped) do not push the
-    /// liquid either: like dry walls they drop out of the gradient and of M_i.
-    fn release_unpressurised_walls(&mut self) {
-        let press = &self.particles.press;
-        for (k, &p) in self.pressure_kind.iter_mut().zip(press) {
-            if *k == Kind::Wall && p <= 0.0 {
-                *k = Kind::Dummy;
-            }
-        }
-    }
-
-    fn pressure_cloud(&self) -> Cloud<'_> {
-        Cloud {
-            pos: &self.particles.pos,
-            kind: &self.pressure_kind,
-        }
-    }
-
-    fn assemble_ppe(
-        &mut self,
-        n_k: &[f64],
-        dirichlet: &[bool],
-        dt: f64,
-    ) -> (crate::pressure::csr::Csr, Vec<f64>, Vec<Row>) {
-        let mut row_of = std::mem::take(&mut self.row_of);
-        let (c, nl, r) = (self.cloud(), &self.nl, &self.radii);
-        let vel = &self.particles.vel;
-        let rows: Vec<Row> = (0..nl.len())
-            .into_par_iter()
-            .filter(|&s| !dirichlet[s])
-            .map(|s| {
-                let i = nl.query[s] as usize;
-                Row {
-                    particle: i as u32,
-                    div_u: ko::divergence(i, nl.near(s), &c, vel, &r.grad),
-                    n_k: n_k[s],
-                }
-            })
-            .collect();
-        row_of.clear();
-        row_of.resize(self.particles.len(), NO_ROW);
-        for (k, row) in rows.iter().enumerate() {
-            row_of[row.particle as usize] = k as u32;
-        }
-        let pp = &self.scenario.pressure;
-        let src = Source {
-            rho: self.liquid.density,
-            dt,
-            alpha: pp.compressibility,
-            gamma: pp.gamma_tm,
-            gamma_near_surface: pp.gamma_tm_near_surface,
-            n0: r.nd.n0,
-        };
-        let slot_of = &self.slot_of;
-        let pc = self.pressure_cloud();
-        let (a, b) = tm::assemble(
-            &rows,
-            |k| nl.all(slot_of[rows[k].particle as usize] as usize),
-            &row_of,
-            &pc,
-            &r.lap,
-            &src,
-        );
-        self.row_of = row_of;
-        (a, b, rows)
-    }
-
-    /// Step 5b: write the solution (clipped at 0 if asked); every other particle gets P = 0.
-    fn store_pressure(&mut self, rows: &[Row], x: &[f64]) {
-        let clip = self.scenario.pressure.clip_negative;
-        let press = &mut self.particles.press;
-        press.iter_mut().for_each(|p| *p = 0.0);
-        for (row, &v) in rows.iter().zip(x) {
-            press[row.particle as usize] = if clip { v.max(0.0) } else { v };
-        }
-    }
-
-    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (I2), `r^{k+1} = r* + dt (u^{k+1} − u*)`;
-    /// returns the kinetic energy the correction added [J].
-    fn correct(&mut self, dt: f64) -> f64 {
-        let nf = self.particles.n_fluid();
-        let pp = &self.scenario.pressure;
-        let r = &self.radii;
-        let rep = Repulsion {
-            eps_neg: pp.monaghan_eps_neg,
-            eps_pos: pp.monaghan_eps_pos,
-            power: pp.monaghan_power,
-            w_l0: weight(r.l0, r.grad.re),
-            re: r.grad.re,
-        };
-        // The sum form pairs with the divergence of the PPE source, so it sees that
-        // divergence's neighbours: every wall, with a pressure row or not.
-        let sum_form = pp.gradient_form == "sum";
-        let c = if sum_form {
-            self.cloud()
-        } else {
-            self.pressure_cloud()
-        };
-        let (nl, press) = (&self.nl, &self.particles.press);
-        let rho = self.liquid.density;
-        let corrected = pp.corrected_gradient;
-        let held = self.held();
-        let du: Vec<Vec3> = (0..nf)
-            .into_par_iter()
-            .map(|i| {
-                if is_held(held, i) {
-                    return Vec3::zeros();
-                }
-                let g = if sum_form {
-                    adjoint_gradient::pressure_gradient(i, nl.near(i), &c, press, &r.grad, &rep)
-                } else {
-                    iribe_nakaza2010::pressure_gradient(
-                        i,
-                        nl.near(i),
-                        &c,
-                        press,
-                        &r.grad,
-                        &rep,
-                        corrected,
-                    )
-                };
-                g * (-dt / rho)
-            })
-            .collect();
-        self.apply_velocity_change(&du, dt)
     }
 
     fn record_fields(&mut self, n_star: &[f64], dirichlet: &[bool]) {
