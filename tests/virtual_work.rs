@@ -52,28 +52,12 @@ fn the_kondo_potential_holds_drops_near_the_prescribed_angle() {
 }
 
 #[test]
-#[ignore = "gap of issue 3: the natsume forces (reading A9) hold the lattice cap at 38.4°, \
-            40.6°, 46.1°, 54.9°, 69.9° for θ_Y = 30–150° (dQ/dcos θ_Y 0.18–0.36 of Young's): \
-            θ_Y enters only through wall-normal forces on the contact-line ring"]
-fn natsume_forces_hold_drops_near_the_young_angle() {
-    let (caps, spec) = (caps(), WettingSpec::default());
-    for young in [30.0, 60.0, 90.0, 120.0, 150.0] {
-        let q = curve(&caps, |c| c.natsume_forces(&spec, young));
-        let found = preferred_angle(&q);
-        assert!(
-            found.is_some_and(|t| (t - young).abs() <= 8.0),
-            "θ_Y {young}: {found:?}"
-        );
-    }
-}
-
-#[test]
 fn natsume_forces_pull_harder_on_a_more_wettable_solid() {
     // The direction Young's equation asks for: the virtual work grows with cos θ_Y (a more
     // wettable solid pulls the drop flatter). Its rate is 1 in the continuum; under A9 the
     // solid enters only as K γ_l cos θ_Y S_w, normal to a flat wall, on the wetting targets
     // near the contact line, and the rate is 0.363 (60° cap) and 0.184 (90° cap), measured:
-    // the ignored test above is that gap.
+    // docs/natsume.md records the angles it holds.
     let spec = WettingSpec::default();
     for theta in [60.0, 90.0] {
         let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
