@@ -45,6 +45,40 @@ fn library_contents() {
     assert_eq!(find("Adjusted_Paraffin").unwrap().name, "adjusted-paraffin");
 }
 
+/// The two probe liquids: Kitazaki–Hata totals 50.8 and 47.7 mN/m, and Young angles from
+/// eq. (40) on the paper's solids: diiodomethane (nearly dispersive) wets glass at 45.0°,
+/// nylon at 33.0° and stands at 110.6° on the dispersive paraffin; ethylene glycol spreads on
+/// glass (cos θ = 1.11), wets nylon at 36.8° and stands at 116.5° on paraffin.
+#[test]
+fn probe_liquids_have_their_components_and_young_angles() {
+    let angle = |solid: &str, liquid: &str| match wetting(&energy(solid), &energy(liquid)) {
+        Wetting::Partial(t) => t,
+        w => panic!("{liquid} on {solid}: {w:?}"),
+    };
+    for (liquid, total, rho) in [
+        ("diiodomethane", 50.8, 3325.0),
+        ("ethylene-glycol", 47.7, 1110.0),
+    ] {
+        let m = find(liquid).expect(liquid);
+        assert_eq!(m.kind, Kind::Liquid);
+        assert!((m.energy.total() - total).abs() < 1e-9, "{liquid}");
+        assert_eq!(m.density, Some(rho));
+        assert!(m.source.contains("Kitazaki"));
+    }
+    for (solid, liquid, expected) in [
+        ("glass", "diiodomethane", 44.97),
+        ("nylon", "diiodomethane", 33.00),
+        ("adjusted-paraffin", "diiodomethane", 110.57),
+        ("nylon", "ethylene-glycol", 36.82),
+        ("adjusted-paraffin", "ethylene-glycol", 116.49),
+    ] {
+        let t = angle(solid, liquid);
+        assert!((t - expected).abs() < 0.01, "{liquid} on {solid}: {t:.3}°");
+    }
+    let glycol_on_glass = wetting(&energy("glass"), &energy("ethylene-glycol"));
+    assert_eq!(glycol_on_glass, Wetting::Complete);
+}
+
 #[test]
 fn gamma_sl_table_2() {
     let g = gamma_sl(&energy("glass"), &water());

@@ -97,7 +97,8 @@ pub struct MaterialEntry {
     pub note: Option<&'static str>,
 }
 
-/// The built-in materials: water and the paper's solids (METHOD §10.1 Tables 2–3, §10.2 Table 5).
+/// The built-in materials: water and the paper's solids (METHOD §10.1 Tables 2–3, §10.2
+/// Table 5), and two probe liquids of surface-energy measurements.
 pub fn library() -> Vec<MaterialEntry> {
     vec![
         MaterialEntry {
@@ -113,6 +114,35 @@ pub fn library() -> Vec<MaterialEntry> {
                 "gamma_l = 72.8 from the components; Table 2's 72.9 is a typo (Table 5 and \
                  the paper's own gamma_sl values need 72.8, METHOD 11)",
             ),
+        },
+        MaterialEntry {
+            name: "diiodomethane",
+            kind: Kind::Liquid,
+            energy: SurfaceEnergy::new(46.8, 4.0, 0.0),
+            density: Some(3325.0),
+            viscosity: Some(2.6e-3),
+            youngs_modulus: None,
+            poisson_ratio: None,
+            source: "components: Kitazaki & Hata 1972 (J. Adhesion Soc. Japan 8:131), a secondary \
+                     quotation not checked against the original table; rho, mu: approximate \
+                     handbook values at 20 C",
+            note: Some(
+                "a nearly dispersive liquid, the usual second probe liquid of a surface-energy \
+                 measurement; two-component sets give 50.8 = 48.5 + 2.3 (Owens-Wendt 1969)",
+            ),
+        },
+        MaterialEntry {
+            name: "ethylene-glycol",
+            kind: Kind::Liquid,
+            energy: SurfaceEnergy::new(30.1, 0.0, 17.6),
+            density: Some(1110.0),
+            viscosity: Some(2.0e-2),
+            youngs_modulus: None,
+            poisson_ratio: None,
+            source: "components: Kitazaki & Hata 1972 (J. Adhesion Soc. Japan 8:131), a secondary \
+                     quotation not checked against the original table; rho, mu: Extrand 2017, \
+                     Langmuir 33:12903, Table 1",
+            note: Some("two-component (Owens-Wendt) sets give 47.7-48.3 mN/m in total"),
         },
         MaterialEntry {
             name: "glass",
