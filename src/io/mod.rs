@@ -16,6 +16,7 @@
 
 pub mod memory;
 pub mod outdir;
+mod owned;
 pub mod pvd;
 pub mod vtu;
 
@@ -94,6 +95,18 @@ pub enum IoError {
     OutputDirNotEmpty {
         /// The requested directory.
         path: PathBuf,
+    },
+
+    /// An `--out` directory that must never be a run's (root, home, current directory).
+    #[error(
+        "refusing --out '{}': {reason}; choose a new or dedicated directory",
+        path.display()
+    )]
+    UnsafeOutputDir {
+        /// The requested directory.
+        path: PathBuf,
+        /// Why it is refused.
+        reason: &'static str,
     },
 
     /// A path that must be a directory exists but is something else.

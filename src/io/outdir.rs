@@ -4,8 +4,10 @@
 //!
 //! * With an explicit `--out DIR`, a missing or empty `DIR` is used as is; a
 //!   non-empty one is refused unless `--force` is given, and even then only the
-//!   files and directories that `nureru` itself writes ([`NURERU_OUTPUTS`]) are
-//!   removed. Anything else in `DIR` is left alone.
+//!   files that `nureru` itself writes are removed, by exact name or numbered
+//!   pattern ([`super::owned`]); subdirectories are never removed whole, and
+//!   anything else in `DIR` is left alone. The root, the home directory and the
+//!   current directory or any directory above it are refused as `DIR`.
 //! * Without `--out`, the run goes to `BASE/NAME`, or to the first of
 //!   `BASE/NAME-2`, `BASE/NAME-3`, ... that is missing or empty.
 //!
@@ -15,24 +17,6 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use super::IoError;
-
-/// Top-level names that `nureru` writes into an output directory. These, and
-/// only these, are removed when an existing directory is reused with `--force`.
-/// Names ending in `/` are directories (removed with their contents).
-pub const NURERU_OUTPUTS: &[&str] = &[
-    "summary.json",
-    "scenario.toml",
-    "series.csv",
-    "run.pvd",
-    "report.html",
-    "frames/",
-    "plots/",
-    "meshes/",
-    "render/",
-    "sweep.csv",
-    "sweep.md",
-    "sweep.png",
-];
 
 /// Name of the frame subdirectory created inside every output directory.
 pub const FRAMES_DIR: &str = "frames";
@@ -44,7 +28,8 @@ const MAX_SUFFIX: u32 = 100_000;
 ///
 /// * `requested = Some(dir)`: create `dir` if missing; use it if empty; if it
 ///   is non-empty, return [`IoError::OutputDirNotEmpty`] unless `force`, in
-///   which case only [`NURERU_OUTPUTS`] are deleted from it.
+///   which case only nureru's own files are deleted from it. `/`, `$HOME` and
+///   the current directory or its ancestors give [`IoError::UnsafeOutputDir`].
 /// * `requested = None`: use `default_base/name`, or `name-2`, `name-3`, ...
 ///   if the earlier ones exist and are not empty (never overwrite).
 ///
@@ -66,6 +51,7 @@ pub fn prepare_output_dir(
 
 /// Handle an explicit `--out` directory.
 fn prepare_requested(dir: &Path, force: bool) -> Result<PathBuf, IoError> {
+    refuse_unsafe(dir)?;
     match fs::metadata(dir) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             fs::create_dir_all(dir).map_err(|e| IoError::io("create directory", dir, e))?;
@@ -87,33 +73,34 @@ fn prepare_requested(dir: &Path, force: bool) -> Result<PathBuf, IoError> {
             path: dir.to_path_buf(),
         });
     }
-    remove_previous_outputs(dir)?;
+    super::owned::remove_previous_outputs(dir)?;
     Ok(dir.to_path_buf())
 }
 
-/// Delete `nureru`'s own outputs from `dir`, and nothing else.
-fn remove_previous_outputs(dir: &Path) -> Result<(), IoError> {
-    for entry in NURERU_OUTPUTS {
-        let (name, want_dir) = match entry.strip_suffix('/') {
-            Some(name) => (name, true),
-            None => (*entry, false),
-        };
-        let path = dir.join(name);
-        // symlink_metadata: a symlink is removed itself, never followed.
-        let meta = match fs::symlink_metadata(&path) {
-            Ok(meta) => meta,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => continue,
-            Err(e) => return Err(IoError::io("inspect", &path, e)),
-        };
-        let ty = meta.file_type();
-        if ty.is_dir() {
-            if want_dir {
-                fs::remove_dir_all(&path).map_err(|e| IoError::io("remove directory", &path, e))?;
-            }
-            // A directory where nureru writes a file is not nureru's: keep it.
-        } else if ty.is_file() || ty.is_symlink() {
-            fs::remove_file(&path).map_err(|e| IoError::io("remove", &path, e))?;
-        }
+/// Refuse an output directory whose clean-up or outputs would land among other files
+/// than a run's: the file-system root, the home directory (`$HOME`), and the current
+/// directory or any directory above it. A missing `dir` is none of these.
+fn refuse_unsafe(dir: &Path) -> Result<(), IoError> {
+    let Ok(target) = fs::canonicalize(dir) else {
+        return Ok(());
+    };
+    let unsafe_dir = |reason: &'static str| IoError::UnsafeOutputDir {
+        path: dir.to_path_buf(),
+        reason,
+    };
+    if target.parent().is_none() {
+        return Err(unsafe_dir("it is the file-system root"));
+    }
+    let home = std::env::var_os("HOME").and_then(|h| fs::canonicalize(h).ok());
+    if home.as_deref() == Some(target.as_path()) {
+        return Err(unsafe_dir("it is the home directory"));
+    }
+    if let Ok(cwd) = std::env::current_dir().and_then(fs::canonicalize)
+        && cwd.ancestors().any(|a| a == target)
+    {
+        return Err(unsafe_dir(
+            "it is the current directory or a directory above it",
+        ));
     }
     Ok(())
 }
@@ -257,20 +244,34 @@ mod tests {
     fn force_removes_only_nureru_outputs() {
         let root = unique_temp_dir("outdir-force");
         let out = root.join("out");
-        fs::create_dir_all(out.join("frames")).unwrap();
-        fs::create_dir_all(out.join("plots").join("sub")).unwrap();
-        fs::create_dir_all(out.join("notes")).unwrap();
-        fs::create_dir_all(out.join("meshes")).unwrap();
-        fs::create_dir_all(out.join("render")).unwrap();
-        for f in ["summary.json", "series.csv", "run.pvd", "report.html"] {
+        for d in ["frames", "plots/sub", "notes", "meshes", "render"] {
+            fs::create_dir_all(out.join(d)).unwrap();
+        }
+        for f in [
+            "summary.json",
+            "series.csv",
+            "run.pvd",
+            "report.html",
+            "render/side_000003.png",
+            "render/top.gif",
+            "frames/fluid_000000.vtu",
+            "frames/solid.vtu",
+            "frames/.fluid_000001.vtu.99.0.tmp",
+            "plots/contact_angle.png",
+            "meshes/fluid_000000.ply",
+        ] {
             fs::write(out.join(f), b"old").unwrap();
         }
-        fs::write(out.join("render").join("r.png"), b"old").unwrap();
-        fs::write(out.join("frames").join("frame_000000.vtu"), b"old").unwrap();
-        fs::write(out.join("plots").join("sub").join("p.svg"), b"old").unwrap();
-        fs::write(out.join("my-notes.txt"), b"keep me").unwrap();
-        fs::write(out.join("notes").join("n.md"), b"keep me too").unwrap();
-        fs::write(out.join("summary.json.bak"), b"keep").unwrap();
+        let keep = [
+            "my-notes.txt",
+            "notes/n.md",
+            "summary.json.bak",
+            "frames/frame_000000.vtu",
+            "plots/sub/p.svg",
+        ];
+        for f in keep {
+            fs::write(out.join(f), b"keep").unwrap();
+        }
         fs::create_dir_all(out.join("run.pvd.d")).unwrap();
 
         let dir = prepare_output_dir(Some(&out), &root, "x", true).unwrap();
@@ -280,23 +281,42 @@ mod tests {
             "series.csv",
             "run.pvd",
             "report.html",
-            "plots",
             "meshes",
             "render",
         ] {
             assert!(!out.join(gone).exists(), "{gone} should be removed");
         }
-        // frames/ was removed and recreated empty.
-        assert!(out.join("frames").is_dir());
-        assert_eq!(fs::read_dir(out.join("frames")).unwrap().count(), 0);
-        assert_eq!(fs::read(out.join("my-notes.txt")).unwrap(), b"keep me");
-        assert_eq!(
-            fs::read(out.join("notes").join("n.md")).unwrap(),
-            b"keep me too"
-        );
-        assert_eq!(fs::read(out.join("summary.json.bak")).unwrap(), b"keep");
+        // Only nureru's frames went; the user's file in frames/ stays.
+        let frames: Vec<_> = fs::read_dir(out.join("frames"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(frames, vec![std::ffi::OsString::from("frame_000000.vtu")]);
+        assert!(!out.join("plots/contact_angle.png").exists());
+        for f in keep {
+            assert_eq!(fs::read(out.join(f)).unwrap(), b"keep", "{f}");
+        }
         assert!(out.join("run.pvd.d").is_dir());
         fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn root_home_and_current_directory_are_refused() {
+        let cwd = std::env::current_dir().unwrap();
+        let mut refused = vec![PathBuf::from("/"), cwd.clone(), PathBuf::from(".")];
+        refused.extend(cwd.parent().map(Path::to_path_buf));
+        if let Some(home) = std::env::var_os("HOME") {
+            refused.push(PathBuf::from(home));
+        }
+        for dir in refused {
+            let err = prepare_output_dir(Some(&dir), &cwd, "x", true).unwrap_err();
+            assert!(
+                matches!(err, IoError::UnsafeOutputDir { .. }),
+                "{}: {err}",
+                dir.display()
+            );
+            assert!(err.to_string().contains("refusing --out"), "{err}");
+        }
     }
 
     #[test]
