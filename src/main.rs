@@ -43,6 +43,10 @@ enum Command {
         /// Run even when dt exceeds a stability limit.
         #[arg(long)]
         allow_unstable_dt: bool,
+        /// Most particles the geometry may make (default 10^7, about 1.2 GB); the same as
+        /// --set numerics.max_particles=N.
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
         /// No progress output.
         #[arg(long, short)]
         quiet: bool,
@@ -312,9 +316,14 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             set,
             force,
             allow_unstable_dt,
+            max_particles,
             quiet,
         } => {
             let name = scenario.unwrap_or_else(|| builtin::DEFAULT.to_string());
+            let mut set = set;
+            if let Some(n) = max_particles {
+                set.push(format!("numerics.max_particles={n}"));
+            }
             let sc = builtin::load(&name, &set)?;
             ctrlc::set_handler(|| {
                 run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)

@@ -3,15 +3,17 @@
 
 pub mod energy;
 pub mod equilibrium;
+mod frames;
 pub mod progress;
 pub mod summary;
 
-use crate::io::{self, pvd::PvdWriter, vtu};
+use crate::io;
 use crate::measure;
 use crate::particles::{Kind, Vec3};
 use crate::scenario::{Scenario, ScenarioError};
 use crate::stability;
 use crate::step::{SimError, Simulation};
+use frames::Frames;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -71,6 +73,14 @@ pub enum RunError {
     /// Output failure.
     #[error(transparent)]
     Io(#[from] io::IoError),
+    /// A command-line value that cannot be run (named by its flag).
+    #[error("{flag}: {message}")]
+    Option {
+        /// The flag, e.g. `--end-time`.
+        flag: &'static str,
+        /// What is wrong.
+        message: String,
+    },
     /// Output failure (plain std).
     #[error("writing {path}: {source}")]
     Write {
@@ -123,7 +133,7 @@ pub fn prepare(
     Ok((sim, limits))
 }
 
-fn write_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+pub(crate) fn write_err(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
     move |source| RunError::Write {
         path: path.to_path_buf(),
         source,
@@ -137,9 +147,30 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         sc.numerics.end_time = None;
     }
     if let Some(t) = opts.end_time {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(RunError::Option {
+                flag: "--end-time",
+                message: format!("must be a finite number of seconds > 0 (got {t})"),
+            });
+        }
         sc.numerics.end_time = Some(t);
         sc.numerics.steps = None;
     }
+    // The run length with the flags applied, before anything is built: a flag's error
+    // names the flag, a file value's its key and line.
+    crate::scenario::budget::check_run_length(&sc).map_err(|(key, message)| {
+        match key.as_str() {
+            "numerics.steps" if opts.steps.is_some() => RunError::Option {
+                flag: "--steps",
+                message,
+            },
+            "numerics.end_time" if opts.end_time.is_some() => RunError::Option {
+                flag: "--end-time",
+                message,
+            },
+            _ => sc.error_at(&key, message).into(),
+        }
+    })?;
     let (mut sim, limits) = prepare(sc.clone(), opts.allow_unstable_dt)?;
     let dir =
         io::outdir::prepare_output_dir(opts.out.as_deref(), &opts.runs_dir, &sc.name, opts.force)?;
@@ -194,8 +225,11 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     summary.write(&dir.join("summary.json"))?;
     frames.write(&sim)?;
 
-    let mut step_ms = Vec::with_capacity(total as usize);
-    let mut iters = Vec::with_capacity(total as usize);
+    // Reserved for at most 2^16 steps: `total` comes from the user (bounded by the budget,
+    // but a run may stop early).
+    let reserve = total.min(1 << 16) as usize;
+    let mut step_ms = Vec::with_capacity(reserve);
+    let mut iters = Vec::with_capacity(reserve);
     let mut phases = [0.0f64; 6];
     let mut rows_sum = 0.0;
     let mut prog = progress::Progress::new(total, &sc.name, opts.quiet);
@@ -426,136 +460,4 @@ fn drop_angles(sim: &Simulation, wall_top: Option<f64>) -> measure::ContactAngle
         sim.free_surface[..nf.min(sim.free_surface.len())].to_vec()
     };
     measure::contact_angles(&sim.particles.pos[..nf], &surface, z, sim.radii.l0)
-}
-
-/// Frame writer: `frames/solid.vtu` once, `frames/fluid_NNNNNN.vtu` per frame, `run.pvd`.
-struct Frames {
-    dir: PathBuf,
-    pvd: PvdWriter,
-    fields: Vec<String>,
-    count: usize,
-    last: Option<f64>,
-    /// `[output.mesh]` and l0, when frames are meshed during the run.
-    mesh: Option<(crate::mesh::MeshParams, f64)>,
-}
-
-impl Frames {
-    fn new(dir: &Path, sim: &Simulation) -> Result<Self, RunError> {
-        let nf = sim.particles.n_fluid();
-        let p = &sim.particles;
-        let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
-        let kind: Vec<i32> = p.kind[nf..].iter().map(|k| k.code()).collect();
-        let id: Vec<i32> = p.id[nf..].iter().map(|&i| i as i32).collect();
-        vtu::write_vtu_with_level(
-            &dir.join("frames/solid.vtu"),
-            &pts,
-            &[
-                vtu::Field {
-                    name: "kind",
-                    data: vtu::FieldData::Int(&kind),
-                },
-                vtu::Field {
-                    name: "id",
-                    data: vtu::FieldData::Int(&id),
-                },
-            ],
-            sim.scenario.output.zlib_level,
-        )?;
-        Ok(Self {
-            dir: dir.to_path_buf(),
-            pvd: PvdWriter::new(dir.join("run.pvd")),
-            fields: sim.scenario.output.fields.clone(),
-            count: 0,
-            last: None,
-            mesh: (sim.scenario.output.mesh.clone()).map(|m| (m, sim.radii.l0)),
-        })
-    }
-
-    /// `meshes/fluid_NNNNNN.{ply,obj}` of the frame just written. A surface that cannot be
-    /// reconstructed (e.g. no liquid left) is reported and skipped: the run goes on; a file
-    /// that cannot be written stops it like any output failure.
-    fn write_mesh(
-        &self,
-        pts: &[[f64; 3]],
-        params: &crate::mesh::MeshParams,
-        l0: f64,
-        frame: &str,
-    ) -> Result<(), RunError> {
-        use crate::mesh::{MeshError, run::write_frame_mesh};
-        let dir = self.dir.join("meshes");
-        std::fs::create_dir_all(&dir).map_err(write_err(&dir))?;
-        match write_frame_mesh(pts, l0, params, &dir, self.count as u64, frame) {
-            Ok(_) => Ok(()),
-            Err(MeshError::Io(e)) => Err(e.into()),
-            Err(e) => {
-                eprintln!("warning: no surface mesh for {frame}: {e}");
-                Ok(())
-            }
-        }
-    }
-
-    fn last_time(&self) -> Option<f64> {
-        self.last
-    }
-
-    fn write(&mut self, sim: &Simulation) -> Result<(), RunError> {
-        let nf = sim.particles.n_fluid();
-        let p = &sim.particles;
-        let pts: Vec<[f64; 3]> = p.pos[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
-        let vel: Vec<[f64; 3]> = p.vel[..nf].iter().map(|x| [x.x, x.y, x.z]).collect();
-        let kind: Vec<i32> = p.kind[..nf].iter().map(|k| k.code()).collect();
-        let id: Vec<i32> = p.id[..nf].iter().map(|&i| i as i32).collect();
-        let nd: Vec<f64> = (0..nf)
-            .map(|i| sim.number_density.get(i).copied().unwrap_or(0.0))
-            .collect();
-        let fs: Vec<i32> = (0..nf)
-            .map(|i| sim.free_surface.get(i).copied().unwrap_or(false) as i32)
-            .collect();
-        let class: Vec<i32> = (0..nf)
-            .map(|i| sim.surface.class.get(i).map_or(-1, |c| c.code()))
-            .collect();
-        let alpha: Vec<f64> = (0..nf)
-            .map(|i| sim.surface.alpha_ratio.get(i).copied().unwrap_or(f64::NAN))
-            .collect();
-        let accel: Vec<[f64; 3]> = (0..nf)
-            .map(|i| {
-                sim.surface
-                    .accel
-                    .get(i)
-                    .map_or([0.0; 3], |a| [a.x, a.y, a.z])
-            })
-            .collect();
-        let mut fields = Vec::new();
-        for f in &self.fields {
-            let data = match f.as_str() {
-                "velocity" => vtu::FieldData::Vector(&vel),
-                "pressure" => vtu::FieldData::Scalar(&p.press[..nf]),
-                "number_density" => vtu::FieldData::Scalar(&nd),
-                "free_surface" => vtu::FieldData::Int(&fs),
-                "kind" => vtu::FieldData::Int(&kind),
-                "id" => vtu::FieldData::Int(&id),
-                "wetting_class" if !sim.surface.class.is_empty() => vtu::FieldData::Int(&class),
-                "alpha_ratio" if !sim.surface.class.is_empty() => vtu::FieldData::Scalar(&alpha),
-                "surface_acceleration" if !sim.surface.accel.is_empty() => {
-                    vtu::FieldData::Vector(&accel)
-                }
-                _ => continue,
-            };
-            fields.push(vtu::Field {
-                name: f.as_str(),
-                data,
-            });
-        }
-        let name = format!("frames/fluid_{:06}.vtu", self.count);
-        let level = sim.scenario.output.zlib_level;
-        vtu::write_vtu_with_level(&self.dir.join(&name), &pts, &fields, level)?;
-        if let Some((params, l0)) = &self.mesh {
-            self.write_mesh(&pts, params, *l0, &name)?;
-        }
-        self.pvd.push(sim.time, name, 0)?;
-        self.pvd.push(sim.time, "frames/solid.vtu", 1)?;
-        self.count += 1;
-        self.last = Some(sim.time);
-        Ok(())
-    }
 }

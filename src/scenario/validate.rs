@@ -20,6 +20,46 @@ fn non_negative(key: &str, v: f64) -> Check {
     }
 }
 
+/// Physical ranges; each refusal names the limit.
+const L0_RANGE: (f64, f64) = (1e-9, 10.0);
+const DT_RANGE: (f64, f64) = (1e-12, 10.0);
+const DENSITY_RANGE: (f64, f64) = (1e-2, 1e5);
+const VISCOSITY_MAX: f64 = 1e9;
+const SURFACE_ENERGY_MAX: f64 = 10.0;
+/// Largest length or coordinate of a shape or the domain [m].
+const LENGTH_MAX: f64 = 1e3;
+
+/// `lo ≤ v ≤ hi` (finite), else a message naming the range and its unit.
+fn in_range(key: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Check {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err((
+            key.into(),
+            format!("must be between {lo:e} and {hi:e} {unit} (got {v:e})"),
+        ))
+    }
+}
+
+/// A length > 0 and at most [`LENGTH_MAX`].
+fn length(key: &str, v: f64) -> Check {
+    positive(key, v)?;
+    in_range(key, v, (0.0, LENGTH_MAX), "m")
+}
+
+/// Finite coordinates within ±[`LENGTH_MAX`].
+fn coords3(key: &str, v: &[f64; 3]) -> Check {
+    finite3(key, v)?;
+    if v.iter().all(|x| x.abs() <= LENGTH_MAX) {
+        Ok(())
+    } else {
+        Err((
+            key.into(),
+            format!("must lie within ±{LENGTH_MAX:e} m on every axis (got {v:?})"),
+        ))
+    }
+}
+
 fn finite3(key: &str, v: &[f64; 3]) -> Check {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())
@@ -29,8 +69,8 @@ fn finite3(key: &str, v: &[f64; 3]) -> Check {
 }
 
 fn ordered(key: &str, min: &[f64; 3], max: &[f64; 3]) -> Check {
-    finite3(&format!("{key}.min"), min)?;
-    finite3(&format!("{key}.max"), max)?;
+    coords3(&format!("{key}.min"), min)?;
+    coords3(&format!("{key}.max"), max)?;
     if (0..3).all(|a| min[a] <= max[a]) {
         Ok(())
     } else {
@@ -47,8 +87,8 @@ pub fn validate(sc: &Scenario) -> Check {
         return Err(("name".into(), "must not be empty".into()));
     }
     let n = &sc.numerics;
-    positive("numerics.l0", n.l0)?;
-    positive("numerics.dt", n.dt)?;
+    in_range("numerics.l0", n.l0, L0_RANGE, "m")?;
+    in_range("numerics.dt", n.dt, DT_RANGE, "s")?;
     match (n.end_time, n.steps) {
         (Some(t), None) => positive("numerics.end_time", t)?,
         (None, Some(_)) => {}
@@ -85,6 +125,9 @@ pub fn validate(sc: &Scenario) -> Check {
         positive("numerics.velocity_scale", v)?;
     }
     positive("numerics.blowup_courant", n.blowup_courant)?;
+    if n.max_particles == Some(0) {
+        return Err(("numerics.max_particles".into(), "must be ≥ 1".into()));
+    }
     if !(n.neighbour_skin >= 0.0 && n.neighbour_skin <= 2.0) {
         return Err((
             "numerics.neighbour_skin".into(),
@@ -178,13 +221,34 @@ pub fn validate(sc: &Scenario) -> Check {
 
     for (name, m) in &sc.materials {
         if let Some(d) = m.density {
-            positive(&format!("materials.{name}.density"), d)?;
+            in_range(
+                &format!("materials.{name}.density"),
+                d,
+                DENSITY_RANGE,
+                "kg/m³",
+            )?;
         }
         if let Some(v) = m.viscosity {
-            non_negative(&format!("materials.{name}.viscosity"), v)?;
+            let key = format!("materials.{name}.viscosity");
+            in_range(&key, v, (0.0, VISCOSITY_MAX), "Pa s")?;
         }
         if let Some(v) = m.surface_tension {
-            non_negative(&format!("materials.{name}.surface_tension"), v)?;
+            let key = format!("materials.{name}.surface_tension");
+            in_range(&key, v, (0.0, SURFACE_ENERGY_MAX), "N/m")?;
+        }
+        if let Some(c) = m.surface_energy {
+            let key = format!("materials.{name}.surface_energy");
+            if !c
+                .iter()
+                .all(|x| x.is_finite() && (0.0..=SURFACE_ENERGY_MAX).contains(x))
+            {
+                return Err((
+                    key,
+                    format!(
+                        "each component [dispersion, dipole, hydrogen bond] must be finite,                          ≥ 0 and ≤ {SURFACE_ENERGY_MAX:e} N/m (got {c:?})"
+                    ),
+                ));
+            }
         }
     }
     let Some(liquid) = sc.material(&sc.fluid.material) else {
@@ -232,16 +296,19 @@ pub fn validate(sc: &Scenario) -> Check {
         match g {
             Geometry::Box { min, max } => ordered(&key, min, max)?,
             Geometry::Sphere { center, radius } | Geometry::Hemisphere { center, radius } => {
-                finite3(&format!("{key}.center"), center)?;
-                positive(&format!("{key}.radius"), *radius)?;
+                coords3(&format!("{key}.center"), center)?;
+                length(&format!("{key}.radius"), *radius)?;
             }
             Geometry::Ellipsoid { center, semi_axes } => {
-                finite3(&format!("{key}.center"), center)?;
+                coords3(&format!("{key}.center"), center)?;
                 if !semi_axes.iter().all(|s| s.is_finite() && *s > 0.0) {
                     return Err((
                         format!("{key}.semi_axes"),
                         format!("must be positive along x, y and z, got {semi_axes:?}"),
                     ));
+                }
+                for s in semi_axes {
+                    length(&format!("{key}.semi_axes"), *s)?;
                 }
             }
             Geometry::Cap {
@@ -250,7 +317,7 @@ pub fn validate(sc: &Scenario) -> Check {
                 radius,
                 volume,
             } => {
-                finite3(&format!("{key}.base_center"), base_center)?;
+                coords3(&format!("{key}.base_center"), base_center)?;
                 if !(*contact_angle_deg > 0.0 && *contact_angle_deg < 180.0) {
                     return Err((
                         format!("{key}.contact_angle_deg"),
@@ -258,8 +325,12 @@ pub fn validate(sc: &Scenario) -> Check {
                     ));
                 }
                 match (radius, volume) {
-                    (Some(r), None) => positive(&format!("{key}.radius"), *r)?,
-                    (None, Some(v)) => positive(&format!("{key}.volume"), *v)?,
+                    (Some(r), None) => length(&format!("{key}.radius"), *r)?,
+                    (None, Some(v)) => {
+                        let k = format!("{key}.volume");
+                        positive(&k, *v)?;
+                        in_range(&k, *v, (0.0, LENGTH_MAX.powi(3)), "m³")?;
+                    }
                     _ => {
                         return Err((key, "give exactly one of `radius` or `volume`".into()));
                     }
@@ -272,7 +343,7 @@ pub fn validate(sc: &Scenario) -> Check {
                 rotate,
                 ..
             } => {
-                finite3(&format!("{key}.center"), center)?;
+                coords3(&format!("{key}.center"), center)?;
                 if count[0] == 0 || count[1] == 0 {
                     return Err((format!("{key}.count"), "must be ≥ 1 on both axes".into()));
                 }

@@ -74,3 +74,38 @@ pub fn assert_names(e: &ScenarioError, key: &str, line: usize) {
         "message does not start with the line: {msg}"
     );
 }
+
+/// A fresh scratch directory for a test (removed first if a previous run left it).
+pub fn scratch(tag: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("nureru-it-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Run the `nureru` binary with `args` in `cwd`; returns its output and wall time.
+pub fn nureru(cwd: &std::path::Path, args: &[&str]) -> (std::process::Output, f64) {
+    let t = std::time::Instant::now();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_nureru"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("run nureru");
+    (out, t.elapsed().as_secs_f64())
+}
+
+/// Assert a refusal: exit code 2, in under `secs` seconds, and stderr containing every
+/// one of `needles`. Returns stderr.
+pub fn assert_refused(
+    (out, secs): (std::process::Output, f64),
+    needles: &[&str],
+    limit_s: f64,
+) -> String {
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    for n in needles {
+        assert!(err.contains(n), "stderr does not name {n:?}: {err}");
+    }
+    assert!(secs < limit_s, "took {secs:.2} s: {err}");
+    err
+}

@@ -1,0 +1,91 @@
+//! Nonsense values are refused where they enter, the command-line flags like the file keys
+//! (issue 28, defect 5): exit 2 and a message naming the flag or key and the limit.
+
+mod common;
+
+use common::{BASE, assert_refused, nureru, parse_err, scratch};
+
+#[test]
+fn end_time_flag_must_be_finite_and_positive() {
+    let dir = scratch("checked-endtime");
+    let sc = dir.join("s.toml");
+    std::fs::write(&sc, BASE).unwrap();
+    let out = dir.join("out");
+    for v in ["nan", "0", "-1", "inf"] {
+        let flag = format!("--end-time={v}");
+        let args = [
+            "run",
+            sc.to_str().unwrap(),
+            &flag,
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ];
+        assert_refused(nureru(&dir, &args), &["--end-time", "finite", "> 0"], 1.0);
+        assert!(!out.exists(), "{flag} made an output directory");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// BASE with a `[materials.NAME]` table appended.
+fn with_material(body: &str) -> String {
+    format!("{BASE}\n[materials.odd]\n{body}\n")
+}
+
+#[test]
+fn surface_energy_components_must_be_finite_and_non_negative() {
+    for c in [
+        "[nan, 0.01, 0.01]",
+        "[0.02, inf, 0.0]",
+        "[-0.01, 0.02, 0.0]",
+        "[1e300, 0.0, 0.0]",
+    ] {
+        let e = parse_err(&with_material(&format!("surface_energy = {c}")));
+        assert_eq!(e.key(), Some("materials.odd.surface_energy"), "{c}: {e}");
+        assert!(e.to_string().contains("≥ 0"), "{c}: {e}");
+    }
+}
+
+#[test]
+fn density_viscosity_and_surface_tension_have_physical_ranges() {
+    for (body, key, limit) in [
+        ("density = 1e300", "materials.odd.density", "1e5"),
+        ("density = 1e-9", "materials.odd.density", "1e-2"),
+        ("viscosity = 1e300", "materials.odd.viscosity", "1e9"),
+        ("viscosity = -1.0", "materials.odd.viscosity", "1e9"),
+        (
+            "surface_tension = 1e300",
+            "materials.odd.surface_tension",
+            "1e1",
+        ),
+    ] {
+        let e = parse_err(&with_material(body));
+        assert_eq!(e.key(), Some(key), "{body}: {e}");
+        assert!(
+            e.to_string().contains(limit),
+            "{body}: no limit {limit} in {e}"
+        );
+    }
+}
+
+#[test]
+fn dt_l0_and_sizes_have_physical_ranges() {
+    for (from, to, key, limit) in [
+        ("dt = 1.0e-5", "dt = 1e-300", "numerics.dt", "1e-12"),
+        ("dt = 1.0e-5", "dt = 1e300", "numerics.dt", "1e1"),
+        ("l0 = 1.0e-4", "l0 = 1e300", "numerics.l0", "1e1"),
+        (
+            "max = [5.0e-4, 5.0e-4, 5.0e-4]",
+            "max = [5.0e-4, 5.0e-4, 1e300]",
+            "geometry[0].max",
+            "1e3",
+        ),
+    ] {
+        let e = parse_err(&BASE.replace(from, to));
+        assert_eq!(e.key(), Some(key), "{to}: {e}");
+        let msg = e.to_string();
+        assert!(msg.contains(limit), "{to}: no limit {limit} in {msg}");
+        // A huge value is printed in scientific notation, never as 300 digits.
+        assert!(msg.len() < 400, "{to}: {msg}");
+    }
+}
