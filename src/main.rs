@@ -172,8 +172,36 @@ fn main() -> ExitCode {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e}");
-            ExitCode::from(2)
+            ExitCode::from(exit_code(&e))
         }
+    }
+}
+
+/// The exit code of a failed command: 1 for a simulation that diverged (`calibrate`,
+/// `oscillate`), 3 for an I/O failure (disk full, permission, ...), 2 for bad input
+/// (including a missing input file). `run` returns 0 or 1 itself.
+fn exit_code(e: &anyhow::Error) -> u8 {
+    use nureru::calibrate::FreeDropError;
+    use nureru::scenario::ScenarioError;
+    let bad_scenario = e.chain().any(|c| {
+        c.is::<ScenarioError>()
+            || matches!(
+                c.downcast_ref::<run::RunError>(),
+                Some(run::RunError::Scenario(_))
+            )
+    });
+    if bad_scenario {
+        return 2;
+    }
+    if e.chain()
+        .any(|c| matches!(c.downcast_ref(), Some(FreeDropError::Sim(_))))
+    {
+        return 1;
+    }
+    match e.chain().find_map(|c| c.downcast_ref::<std::io::Error>()) {
+        Some(io) if io.kind() == std::io::ErrorKind::NotFound => 2,
+        Some(_) => 3,
+        None => 2,
     }
 }
 

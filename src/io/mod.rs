@@ -146,6 +146,19 @@ impl IoError {
     }
 }
 
+/// Environment variable of the full-disk test hook ([`injected_full_disk`]).
+pub const FULL_DISK_AFTER_ENV: &str = "NURERU_TEST_DISK_FULL_AFTER";
+
+/// Test hook for the handling of a full disk: with `NURERU_TEST_DISK_FULL_AFTER=N` set,
+/// every atomic file write and `series.csv` row after the first N fails with the OS error
+/// ENOSPC ("No space left on device"). Unset (always, outside tests), it is `None`.
+pub(crate) fn injected_full_disk() -> Option<std::io::Error> {
+    static LIMIT: std::sync::OnceLock<Option<u64>> = std::sync::OnceLock::new();
+    static WRITES: AtomicU64 = AtomicU64::new(0);
+    let limit = (*LIMIT.get_or_init(|| std::env::var(FULL_DISK_AFTER_ENV).ok()?.parse().ok()))?;
+    (WRITES.fetch_add(1, Ordering::Relaxed) >= limit).then(|| std::io::Error::from_raw_os_error(28))
+}
+
 /// Counter making temporary file names unique within this process.
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 
@@ -174,6 +187,9 @@ where
 {
     let tmp = temp_sibling(path)?;
     let result = (|| {
+        if let Some(e) = injected_full_disk() {
+            return Err(IoError::io("write", &tmp, e));
+        }
         let file = File::create(&tmp).map_err(|e| IoError::io("create", &tmp, e))?;
         let mut writer = BufWriter::new(file);
         fill(&mut writer)?;

@@ -22,7 +22,7 @@ use vtkio::model::{
 };
 use vtkio::xml::Compressor;
 
-use super::{IoError, write_atomic, write_atomic_with};
+use super::{IoError, write_atomic};
 
 /// zlib level used by [`write_vtu`] and by the frames of a run (`output.zlib_level`):
 /// 0, uncompressed base64 binary.
@@ -143,17 +143,16 @@ pub fn write_vtu_with_level(
         .try_into_xml_format(compressor, level)
         .map_err(|e| vtk_error(path, vtkio::Error::XML(e)))?;
 
-    if n > 0 {
-        return write_atomic_with(path, |w| {
-            xml.write(w).map_err(|e| vtk_error(path, e.into()))
-        });
-    }
-    // vtkio omits NumberOfPoints/NumberOfCells when they are zero, but VTK
-    // (and so ParaView) refuses a Piece without them. Empty frames are tiny,
-    // so serialise to memory and add the attributes.
+    // Serialised to memory first: written straight to the file, a full disk surfaced as
+    // vtkio's "an error occurred when formatting an argument" instead of the OS error.
     let mut bytes = Vec::new();
     xml.write(&mut bytes)
         .map_err(|e| vtk_error(path, e.into()))?;
+    if n > 0 {
+        return write_atomic(path, &bytes);
+    }
+    // vtkio omits NumberOfPoints/NumberOfCells when they are zero, but VTK
+    // (and so ParaView) refuses a Piece without them: add the attributes.
     let text =
         String::from_utf8(bytes).map_err(|_| invalid(path, "vtkio produced non-UTF-8 XML"))?;
     const BARE: &str = "<Piece>";

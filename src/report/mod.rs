@@ -61,7 +61,45 @@ pub fn read_summary(run_dir: &Path) -> Result<Value, ReportError> {
             message: "expected a JSON object".into(),
         });
     }
+    let mut v = v;
+    mark_abandoned(run_dir, &mut v);
     Ok(v)
+}
+
+/// A summary still at `running` whose process is gone (its `pid` is not alive, or it has
+/// none) was abandoned: killed, crashed or stopped by an uncaught signal. Its status is
+/// shown as `abandoned`, with the frames the run left. Without `/proc` (not Linux) a
+/// process cannot be looked up and the status is left as it is.
+fn mark_abandoned(run_dir: &Path, v: &mut Value) {
+    if v.get("status").and_then(Value::as_str) != Some("running") {
+        return;
+    }
+    let proc_fs = Path::new("/proc");
+    if !proc_fs.join("self").exists() {
+        return;
+    }
+    let pid = v.get("pid").and_then(Value::as_u64);
+    if pid.is_some_and(|p| proc_fs.join(p.to_string()).exists()) {
+        return;
+    }
+    let frames = std::fs::read_dir(run_dir.join(crate::io::outdir::FRAMES_DIR))
+        .map(|d| {
+            d.filter_map(Result::ok)
+                .filter(|e| {
+                    let n = e.file_name();
+                    let n = n.to_string_lossy();
+                    n.starts_with("fluid_") && n.ends_with(".vtu")
+                })
+                .count()
+        })
+        .unwrap_or(0);
+    let who = pid.map_or_else(|| "its process".to_string(), |p| format!("its process {p}"));
+    v["status"] = Value::from("abandoned");
+    v["message"] = Value::from(format!(
+        "summary.json still said `running`, but {who} is gone (killed or crashed): the \
+         steps and statistics are those of the start; the run left {frames} fluid frame(s) \
+         in frames/"
+    ));
 }
 
 /// Write `RUN_DIR/report.html` and return its path. Makes the plots first when

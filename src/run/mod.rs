@@ -220,10 +220,13 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         threads: rayon::current_num_threads(),
         stability: limits,
         version: env!("CARGO_PKG_VERSION").into(),
+        pid: Some(std::process::id()),
         ..Default::default()
     };
     summary.write(&dir.join("summary.json"))?;
-    frames.write(&sim)?;
+    // An output that fails mid-run stops the run, which says so in summary.json and
+    // returns the error.
+    let mut failure: Option<RunError> = frames.write(&sim).err();
 
     // Reserved for at most 2^16 steps: `total` comes from the user (bounded by the budget,
     // but a run may stop early).
@@ -241,10 +244,13 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let mut searches = 0u64;
     let mut message = None;
     let mut work = 0.0;
-    while sim.steps < total {
+    while failure.is_none() && sim.steps < total {
         if INTERRUPTED.load(Ordering::SeqCst) {
             status = "interrupted";
-            message = Some(format!("interrupted by the user at step {}", sim.steps));
+            message = Some(format!(
+                "interrupted (Ctrl-C or a termination signal) at step {}",
+                sim.steps
+            ));
             break;
         }
         let t = Instant::now();
@@ -317,7 +323,10 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 row.extend([a.half, a.fit, a.volume].map(|v| v.unwrap_or(f64::NAN)));
                 row.push(work);
             }
-            series.row(&row).map_err(write_err(&series_path))?;
+            if let Err(e) = series.row(&row).map_err(write_err(&series_path)) {
+                failure = Some(e);
+                break;
+            }
             if sc.measure.equilibrium && monitor.settled(&sc.measure, sim.time) {
                 status = "equilibrium";
                 message = Some(format!(
@@ -329,7 +338,10 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             }
         }
         if frame_dt > 0.0 && sim.time >= next_frame - 1e-12 {
-            frames.write(&sim)?;
+            if let Err(e) = frames.write(&sim) {
+                failure = Some(e);
+                break;
+            }
             while next_frame <= sim.time + 1e-12 {
                 next_frame += frame_dt;
             }
@@ -337,8 +349,18 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         prog.update(sim.steps, sim.time);
     }
     prog.finish();
-    if frames.last_time() != Some(sim.time) {
-        frames.write(&sim)?;
+    if failure.is_none()
+        && frames.last_time() != Some(sim.time)
+        && let Err(e) = frames.write(&sim)
+    {
+        failure = Some(e);
+    }
+    if let Some(e) = &failure {
+        status = "failed";
+        message = Some(format!(
+            "output failed at step {} (t = {:.6e} s): {e}",
+            sim.steps, sim.time
+        ));
     }
     let n = step_ms.len().max(1) as f64;
     summary.status = status.into();
@@ -401,7 +423,11 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         }
     }
     summary.energy_budget = budget;
-    summary.write(&dir.join("summary.json"))?;
+    let written = summary.write_even_when_full(&dir.join("summary.json"));
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    written?;
     Ok(RunOutcome { dir, summary })
 }
 

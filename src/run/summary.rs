@@ -99,6 +99,10 @@ pub struct Summary {
     pub measurements: BTreeMap<String, f64>,
     /// nureru version.
     pub version: String,
+    /// Process id of the run, so that a summary left at `running` by a process that is
+    /// gone (killed, crashed) can be reported as `abandoned`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pid: Option<u32>,
 }
 
 impl Summary {
@@ -106,6 +110,21 @@ impl Summary {
     pub fn write(&self, path: &Path) -> Result<(), crate::io::IoError> {
         let text = serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into());
         crate::io::write_atomic(path, text.as_bytes())
+    }
+
+    /// Write atomically, else (a full disk has no room for the temporary copy) overwrite
+    /// the earlier `summary.json` in place: truncating it frees its blocks first. The
+    /// error returned is the atomic write's when the fallback also fails.
+    pub fn write_even_when_full(&self, path: &Path) -> Result<(), crate::io::IoError> {
+        let atomic = self.write(path);
+        if atomic.is_ok() {
+            return atomic;
+        }
+        let text = serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into());
+        match std::fs::write(path, text.as_bytes()) {
+            Ok(()) => Ok(()),
+            Err(_) => atomic,
+        }
     }
 }
 
@@ -128,6 +147,9 @@ impl Series {
     }
     /// Write one row (same order as the columns).
     pub fn row(&mut self, values: &[f64]) -> std::io::Result<()> {
+        if let Some(e) = crate::io::injected_full_disk() {
+            return Err(e);
+        }
         let line: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
         writeln!(self.file, "{}", line.join(","))?;
         self.file.flush()
