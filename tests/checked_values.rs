@@ -89,3 +89,38 @@ fn dt_l0_and_sizes_have_physical_ranges() {
         assert!(msg.len() < 400, "{to}: {msg}");
     }
 }
+
+#[test]
+fn a_set_value_carrying_more_toml_is_refused() {
+    let err = nureru::scenario::Scenario::from_toml_with_overrides(
+        BASE,
+        "errors.toml",
+        &["numerics.dt=2e-5\nl0 = 3".to_string()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("--set") && err.contains("one TOML value"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_directory_or_device_as_the_scenario_says_what_it_is() {
+    let dir = scratch("checked-notafile");
+    let d = dir.to_str().unwrap();
+    for (arg, what) in [
+        (d, "a directory"),
+        ("/dev/null", "not a regular file"),
+        ("-", "standard input"),
+    ] {
+        let (o, _) = nureru(&dir, &["run", arg, "-q"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{arg}: {err}");
+        assert!(
+            err.contains(what) && !err.contains("no built-in"),
+            "{arg}: {err}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -48,6 +48,25 @@ pub fn load(name_or_path: &str, overrides: &[String]) -> Result<Scenario, Scenar
         })?;
         return Scenario::from_toml_with_overrides(&text, name_or_path, overrides);
     }
+    if let Ok(meta) = std::fs::metadata(path)
+        && text(name_or_path).is_none()
+    {
+        let what = if meta.is_dir() {
+            "a directory"
+        } else {
+            "not a regular file"
+        };
+        return Err(ScenarioError::NotAFile {
+            path: name_or_path.to_string(),
+            what,
+        });
+    }
+    if name_or_path == "-" {
+        return Err(ScenarioError::NotAFile {
+            path: name_or_path.to_string(),
+            what: "standard input, which is not read",
+        });
+    }
     match text(name_or_path) {
         Some(t) => {
             Scenario::from_toml_with_overrides(t, &format!("{name_or_path}.toml"), overrides)

@@ -41,6 +41,14 @@ pub enum ScenarioError {
     /// Unknown built-in scenario name and no such file.
     #[error("no built-in scenario or file named `{0}` (see `nureru scenarios`)")]
     NotFound(String),
+    /// The scenario argument names something that is not a regular file.
+    #[error("`{path}` is {what}, not a scenario file (give a built-in name or a TOML file)")]
+    NotAFile {
+        /// The argument.
+        path: String,
+        /// What it is: "a directory", "not a regular file", ...
+        what: &'static str,
+    },
     /// File could not be read.
     #[error("cannot read scenario file {path}: {source}")]
     Read {
@@ -328,7 +336,17 @@ pub fn apply_override(table: &mut toml::Table, setting: &str) -> Result<(), Scen
     let key = key.trim();
     let raw = raw.trim();
     let value: toml::Value = match toml::from_str::<toml::Table>(&format!("v = {raw}")) {
+        // More than `v` in the table: the value went on with more TOML (a newline and
+        // further keys), which would otherwise be dropped silently.
+        Ok(t) if t.len() > 1 => {
+            return Err(err(
+                "the value must be one TOML value; it holds more TOML after it (a newline?)",
+            ));
+        }
         Ok(mut t) => t.remove("v").ok_or_else(|| err("empty value"))?,
+        Err(_) if raw.contains(['\n', '\r']) => {
+            return Err(err("the value must be one TOML value on one line"));
+        }
         Err(_) => toml::Value::String(raw.to_string()),
     };
     let parts: Vec<&str> = key.split('.').collect();
