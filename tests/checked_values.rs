@@ -124,3 +124,18 @@ fn a_directory_or_device_as_the_scenario_says_what_it_is() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn sweep_end_time_is_checked_as_a_flag() {
+    let dir = scratch("checked-sweep");
+    for v in ["nan", "0", "-1"] {
+        let flag = format!("--end-time={v}");
+        let out = dir.join("out");
+        let args = ["sweep", "--coarse", &flag, "--out", out.to_str().unwrap()];
+        let err = assert_refused(nureru(&dir, &args), &["--end-time", "> 0"], 5.0);
+        // The flag is named, not a scenario file the user never wrote.
+        assert!(!err.contains(".toml:"), "{err}");
+        assert!(!out.exists(), "{flag}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

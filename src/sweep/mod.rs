@@ -201,6 +201,12 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     {
         bail!("--models: unknown model `{m}`; known: natsume, kondo");
     }
+    if !(args.end_time.is_finite() && args.end_time > 0.0) {
+        bail!(
+            "--end-time: must be a finite number of seconds > 0 (got {})",
+            args.end_time
+        );
+    }
     let plan = Plan {
         l0,
         end: args.end_time,
