@@ -110,7 +110,7 @@ fn bench_wetting(c: &mut Criterion) {
         };
         let mut sim = start();
         let mut stats = Vec::new();
-        // The Kondo glass drop (30°) blows up after ~1,500 steps (README, Known problems):
+        // The Kondo glass drop (30°) blows up after ~1,500 steps (docs/known-problems.md):
         // a diverged drop is started again (that one iteration is in criterion's sample, not
         // in the phase split printed below).
         g.bench_function(label, |b| {

@@ -17,7 +17,7 @@ fn period_error(o: &Oscillation) -> f64 {
 /// Rayleigh's l = 2 period 2π √(ρR³/8γ) = 8.23 ms within ±10 % (measured −7.5 % on
 /// 2026-12-18: the calibrated force is 1.17 γ_l stiff for this mode), and the coarser
 /// R = 6 l0 drop is stiffer still (−29.5 %). The effective surface tension falls with R/l0
-/// (R = 8, 13, 16 l0: −14 %, −2.9 %, +7.7 %; README, *Wetting and contact angles*), so this
+/// (R = 8, 13, 16 l0: −14 %, −2.9 %, +7.7 %; docs/wetting.md), so this
 /// pins the resolution trend, not a convergence.
 #[test]
 fn a_released_spheroid_oscillates_at_the_rayleigh_period() {

@@ -225,8 +225,7 @@ fn a_spread_surface_force_stops_pumping_the_free_drop() {
 /// currents fall from 0.21 to 0.027 m/s rms (spread 0.72 % against 5.60 %). Not asserted
 /// here, because the calibration (`calibration_relaxed`) is the difference form's: the core
 /// pressure is 1.18× the Laplace pressure over steps 500–1,000 (1.09× over 500–2,000), and
-/// `nureru oscillate` finds the l = 2 mode 22 % faster than Rayleigh's (README, *Known
-/// problems*).
+/// `nureru oscillate` finds the l = 2 mode 22 % faster than Rayleigh's (docs/known-problems.md).
 #[test]
 fn the_adjoint_gradient_takes_energy_out_of_the_free_drop() {
     let set = [

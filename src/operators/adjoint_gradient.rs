@@ -15,12 +15,12 @@
 //! work should be. The plain difference form (L2) equals this one minus `2 P_i Σ_j e_ij`, a
 //! force that draws particle i towards its denser side with the strength of its own
 //! pressure. That term is the adjoint of nothing the PPE sees; without it the free drop's
-//! spurious currents fall tenfold (README, *Known problems*).
+//! spurious currents fall tenfold (docs/known-problems.md).
 //!
 //! The price is consistency: `G_i` of a constant pressure is `2P Σ_j e_ij`, zero only on a
 //! symmetric neighbourhood, so a disordered arrangement under pressure is pushed back
 //! towards order. That acts like a shear stiffness of the particle arrangement, of the
-//! order of the pressure (README, *Known problems*: the free drop's l = 2 mode runs 22 %
+//! order of the pressure (docs/known-problems.md: the free drop's l = 2 mode runs 22 %
 //! faster than Rayleigh's). Pair forces are antisymmetric, so linear momentum is conserved.
 //!
 //! The neighbours are those of the divergence: liquid and every wall particle, whether or

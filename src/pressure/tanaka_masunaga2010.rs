@@ -5,7 +5,7 @@
 //! With `gamma_near_surface = false` the γ_TM term is left out of rows next to a Dirichlet
 //! liquid particle: their n^k falls short of n0 because the free surface truncates their
 //! neighbourhood, and the term would read that as expansion and pull the surface layer in (a
-//! deviation, off by default; see the README's Known problems, `kondo` baseline).
+//! deviation, off by default; see docs/known-problems.md, the `kondo` baseline).
 //!
 //! Dirichlet particles (P = 0) are eliminated: no row, no column, but their weight stays on
 //! the diagonal of their neighbours' rows, so the matrix is symmetric positive definite

@@ -8,9 +8,9 @@
 //! V-pred pinning with its own radius r_pin; A13/A14 x = α/α0 − Dx/2, H = 0 for α ≥ Dx α0;
 //! A15/A16 eq. (37) as in [`super::ishii_sugii2012`]; A17 C^k = γ_k/(l0 (T_n − T_e)) (I9).
 //! Eq. (37) multiplies the target's vector F_i of eq. (36) (its second line, METHOD §7.6);
-//! `eq37_direction = "normal"` switches to its first line, along n^in with F_i · n^in (README,
-//! Known problems: it settles every drop of the sweep and gets 70–140° right, but hydrophilic
-//! drops do not spread).
+//! `eq37_direction = "normal"` switches to its first line, along n^in with F_i · n^in
+//! (docs/natsume.md: it settles every drop of the sweep and gets 70–140° right, but
+//! hydrophilic drops do not spread).
 //! The optional calibration factor k_cal of METHOD §12.4 multiplies every C^k; it is measured
 //! once on the reference lattice sphere by [`calibration_factor`], never per scenario, and
 //! multiplied by the relaxed-drop factor of [`crate::calibrate`].
