@@ -81,7 +81,8 @@ fn out_root_home_or_current_directory_is_refused() {
     let sc_s = sc.to_str().unwrap();
     let cwd = root.join("work");
     std::fs::create_dir_all(&cwd).unwrap();
-    for out in ["/", ".", ".."] {
+    // "/" last: on a build without the check the harmless cases fail first.
+    for out in [".", "..", "/"] {
         let o = nureru(&["run", sc_s, "--out", out, "--force", "-q"], &cwd);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "--out {out}: {err}");
