@@ -70,13 +70,7 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
         let beta = rz_new / rz;
         rz = rz_new;
         rnorm = rr.sqrt();
-        p.par_chunks_mut(CHUNK)
-            .zip(z.par_chunks(CHUNK))
-            .for_each(|(pc, zc)| {
-                for (pi, zi) in pc.iter_mut().zip(zc) {
-                    *pi = zi + beta * *pi;
-                }
-            });
+        next_direction(&mut p, &z, beta);
         it += 1;
     }
     SolveInfo {
@@ -112,8 +106,19 @@ fn mul_dot(a: &Csr, p: &[f64], q: &mut [f64]) -> f64 {
     parts.iter().sum()
 }
 
+/// `p = z + β p` (chunked).
+pub(super) fn next_direction(p: &mut [f64], z: &[f64], beta: f64) {
+    p.par_chunks_mut(CHUNK)
+        .zip(z.par_chunks(CHUNK))
+        .for_each(|(pc, zc)| {
+            for (pi, zi) in pc.iter_mut().zip(zc) {
+                *pi = zi + beta * *pi;
+            }
+        });
+}
+
 /// `x += αp, r −= αq, z = D⁻¹r`, returning `(r·z, r·r)` (chunked, deterministic).
-fn update(
+pub(super) fn update(
     alpha: f64,
     p: &[f64],
     q: &[f64],

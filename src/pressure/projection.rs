@@ -14,6 +14,7 @@
 
 use crate::kernel::LatticeConstants;
 use crate::particles::Vec3;
+use crate::reduce::dot;
 use rayon::prelude::*;
 
 /// Rows per parallel chunk (fixed, so results do not depend on the thread count).
@@ -211,16 +212,6 @@ impl Operator {
     }
 }
 
-/// Σ a_i b_i in fixed chunks (deterministic).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let parts: Vec<f64> = a
-        .par_chunks(CHUNK)
-        .zip(b.par_chunks(CHUNK))
-        .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>())
-        .collect();
-    parts.iter().sum()
-}
-
 /// Solve `(scale A Aᵀ + shift I) x = b` by Jacobi-preconditioned CG from `x`, to
 /// `‖r‖ ≤ tol ‖b‖`; returns (iterations, relative residual).
 pub fn solve(
@@ -270,37 +261,11 @@ pub fn solve(
             break;
         }
         let alpha = rz / pq;
-        let parts: Vec<(f64, f64)> = x
-            .par_chunks_mut(CHUNK)
-            .zip(r.par_chunks_mut(CHUNK))
-            .zip(z.par_chunks_mut(CHUNK))
-            .enumerate()
-            .map(|(c, ((xc, rc), zc))| {
-                let (mut rz, mut rr) = (0.0, 0.0);
-                for k in 0..xc.len() {
-                    let i = c * CHUNK + k;
-                    xc[k] += alpha * p[i];
-                    rc[k] -= alpha * q[i];
-                    zc[k] = rc[k] * inv[i];
-                    rz += rc[k] * zc[k];
-                    rr += rc[k] * rc[k];
-                }
-                (rz, rr)
-            })
-            .collect();
-        let (rz_new, rr) = parts
-            .iter()
-            .fold((0.0, 0.0), |(a, b), (c, d)| (a + c, b + d));
+        let (rz_new, rr) = super::pcg::update(alpha, &p, &q, &inv, x, &mut r, &mut z);
         rnorm = rr.sqrt();
         let beta = rz_new / rz;
         rz = rz_new;
-        p.par_chunks_mut(CHUNK)
-            .zip(z.par_chunks(CHUNK))
-            .for_each(|(pc, zc)| {
-                for (pi, zi) in pc.iter_mut().zip(zc) {
-                    *pi = zi + beta * *pi;
-                }
-            });
+        super::pcg::next_direction(&mut p, &z, beta);
         it += 1;
     }
     (it, rnorm / bnorm)
