@@ -99,6 +99,20 @@ fn missing_key_names_its_table() {
     assert!(key.starts_with("numerics"), "key {key:?}: {msg}");
 }
 
+/// A missing top-level table is reported as such, not as an error "in" the key of line 1
+/// (a file holding only `name` used to read "in `name`: missing field `numerics`").
+#[test]
+fn a_missing_top_level_table_is_named_as_top_level() {
+    let e = parse_err("name = \"x\"\n");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("missing field `numerics` at the top level"),
+        "{msg}"
+    );
+    assert!(!msg.contains("in `name`"), "{msg}");
+    assert_eq!(e.key(), None, "{msg}");
+}
+
 #[test]
 fn geometry_block_errors_name_index_field_and_line() {
     // Unknown field: the key and the line of the misspelt field in the second block.

@@ -246,6 +246,15 @@ fn geometry_key(text: &str) -> Option<String> {
 /// Turn a TOML parser error into one that names line and key.
 pub fn from_toml(e: toml::de::Error, text: &str, origin: &str) -> ScenarioError {
     let message = e.message().trim().to_string();
+    // A missing top-level key or table has the empty span 0..0: it belongs to no line's key.
+    if message.starts_with("missing field") && e.span() == Some(0..0) {
+        return ScenarioError::Parse {
+            origin: origin.to_string(),
+            line: 1,
+            key: None,
+            message: format!("{message} at the top level of the scenario"),
+        };
+    }
     let start = e.span().map(|s| s.start);
     if let Some(key) = start
         .filter(|&s| in_geometry(text, s))
