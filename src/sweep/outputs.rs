@@ -8,16 +8,17 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// Whether a case ended as a measurement (at equilibrium or at its end time), not diverged.
-fn settled(c: &Case) -> bool {
+fn measured(c: &Case) -> bool {
     matches!(c.status.as_str(), "equilibrium" | "completed")
 }
 
 /// Mean |relative error| and the signed relative error of largest magnitude, per model, over
-/// the cases that settled (a diverged case has no equilibrium angle; it is counted apart).
+/// the measured cases (a diverged case has no equilibrium angle; it is counted apart; a case
+/// the end time cut short is measured but named as not settled).
 pub fn errors(cases: &[Case], model: &str) -> Option<(f64, f64)> {
     let e: Vec<f64> = cases
         .iter()
-        .filter(|c| c.model == model && c.half.is_finite() && settled(c))
+        .filter(|c| c.model == model && c.half.is_finite() && measured(c))
         .map(Case::rel_error_half)
         .collect();
     if e.is_empty() {
@@ -57,7 +58,7 @@ pub(super) fn write_outputs(dir: &Path, cases: &[Case], start: Start) -> Result<
         .iter()
         .map(|c| SweepPoint {
             // Diverged cases are their own series: their angle is the last one measured.
-            model: if settled(c) {
+            model: if measured(c) {
                 c.model.clone()
             } else {
                 format!("{} (diverged, last angle)", c.model)
@@ -117,24 +118,37 @@ pub fn markdown(cases: &[Case], start: Start) -> String {
     s.push('\n');
     for m in models {
         let of_model: Vec<&Case> = cases.iter().filter(|c| c.model == m).collect();
-        let failed: Vec<String> = of_model
-            .iter()
-            .filter(|c| !settled(c))
-            .map(|c| format!("{:.0}°", c.young))
-            .collect();
+        let angles = |keep: &dyn Fn(&Case) -> bool| -> Vec<String> {
+            let of = of_model.iter().filter(|c| keep(c));
+            of.map(|c| format!("{:.0}°", c.young)).collect()
+        };
+        let failed = angles(&|c| !measured(c));
+        let cut = angles(&|c| c.status == "completed");
         let stats = errors(cases, m).map_or_else(
             || "no case settled".to_string(),
             |(mean, max)| {
                 let n = of_model.len() - failed.len();
                 let cases = if n == 1 { "case" } else { "cases" };
+                let kind = if cut.is_empty() {
+                    "settled"
+                } else {
+                    "measured"
+                };
                 format!(
-                    "mean |relative error| {:.1} %, largest {:+.1} % over the {n} settled {cases}",
+                    "mean |relative error| {:.1} %, largest {:+.1} % over the {n} {kind} {cases}",
                     100.0 * mean,
                     100.0 * max,
                 )
             },
         );
         let _ = write!(s, "- {m}: {stats}");
+        if !cut.is_empty() {
+            let _ = write!(
+                s,
+                "; not settled, cut short by the end time: {}",
+                cut.join(", ")
+            );
+        }
         if !failed.is_empty() {
             let _ = write!(s, "; did not settle (diverged): {}", failed.join(", "));
         }
@@ -162,10 +176,11 @@ mod tests {
         }
     }
 
-    /// The per-model summary averages |θ/2 − θ_Y| / θ_Y over the settled cases only, keeps
-    /// the sign of the largest error, and lists the diverged cases apart.
+    /// The per-model summary averages |θ/2 − θ_Y| / θ_Y over the measured cases only, keeps
+    /// the sign of the largest error, names a case the end time cut short as not settled,
+    /// and lists the diverged cases apart.
     #[test]
-    fn errors_count_settled_cases_only_and_keep_the_sign_of_the_largest() {
+    fn errors_count_measured_cases_only_and_name_those_not_settled() {
         let cases = [
             case("natsume", 50.0, 55.0, "equilibrium"), // +10 %
             case("natsume", 100.0, 80.0, "completed"),  // −20 %
@@ -180,7 +195,7 @@ mod tests {
         assert_eq!(errors(&cases[2..3], "natsume"), None);
         let md = markdown(&cases, Start::Hemisphere);
         assert!(
-            md.contains("- natsume: mean |relative error| 15.0 %, largest -20.0 % over the 2 settled cases; did not settle (diverged): 150°"),
+            md.contains("- natsume: mean |relative error| 15.0 %, largest -20.0 % over the 2 measured cases; not settled, cut short by the end time: 100°; did not settle (diverged): 150°"),
             "{md}"
         );
         assert!(md.contains("over the 1 settled case\n"), "{md}");
