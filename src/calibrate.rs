@@ -13,10 +13,7 @@ use crate::particles::Vec3;
 use crate::scenario::{Scenario, ScenarioError};
 use crate::step::{SimError, Simulation};
 
-/// `calibration_relaxed` measured by `nureru calibrate` (2,000 steps, mean over steps
-/// 500–2,000) at l0 = 0.1 mm, dt = 0.01 ms and the default `[pressure]` and `[wetting]`
-/// keys. It multiplies the lattice-sphere k_cal.
-pub const RELAXED_FACTOR: f64 = 1.79;
+pub use crate::models::surface_tension::natsume2022::RELAXED_FACTOR;
 
 /// What a free drop shows: the mean pressure of the liquid within 5 l0 of its centre, the
 /// Laplace pressure 2γ_l/R of its volume-equivalent radius, and the shape of its surface.

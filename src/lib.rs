@@ -1,11 +1,14 @@
 //! nureru (濡れる, "to get wet"): MPS simulation of liquid droplets on solid surfaces.
 //!
-//! Layers follow DESIGN.md: scenario → geometry → particles → neighbors → kernel →
-//! operators → pressure → models → step → measure → io → run (CLI in `main.rs`).
-//! Equation numbers refer to METHOD.md.
+//! Modules are layered, bottom first (docs/layout.md; `tests/architecture.rs` holds every
+//! import to it): particles, kernel, reduce, io, cap → neighbors, operators, mesh →
+//! pressure, free_surface, plot → models, report, render → scenario → geometry, stability →
+//! step → measure → run → calibrate → oscillation, sweep (the CLI in `main.rs`).
+//! Equation numbers are the paper's; docs/method.md explains each as implemented.
 #![warn(missing_docs)]
 
 pub mod calibrate;
+pub mod cap;
 pub mod free_surface;
 pub mod geometry;
 pub mod io;

@@ -129,7 +129,7 @@ enum Command {
 /// The scenario overrides `nureru calibrate` and `nureru oscillate` share.
 #[derive(clap::Args)]
 struct DropOverrides {
-    /// Override a scenario value, e.g. --set wetting.force_spread=2.1 (repeatable).
+    /// Override a scenario value, e.g. --set wetting.eq37_direction=normal (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
     /// Run even when dt exceeds a stability limit.

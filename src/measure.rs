@@ -133,12 +133,7 @@ pub fn contact_radius(liquid: &[Vec3], wall_top_z: f64, l0: f64) -> Option<f64> 
     Some(filled.iter().sum::<f64>() / filled.len() as f64 + 0.5 * l0)
 }
 
-/// Volume of a spherical cap of base radius `a` and contact angle `theta` [rad]:
-/// `π a³ (2 − 3 cos θ + cos³ θ) / (3 sin³ θ)`.
-pub fn cap_volume(a: f64, theta: f64) -> f64 {
-    let (c, s) = (theta.cos(), theta.sin());
-    std::f64::consts::PI * a.powi(3) * (2.0 - 3.0 * c + c * c * c) / (3.0 * s.powi(3))
-}
+pub use crate::cap::cap_volume;
 
 /// Volume-consistent contact angle [degrees]: the cap with the measured base radius `a` that
 /// holds the liquid volume `v` (cap volume grows monotonically with θ; bisection).

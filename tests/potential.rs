@@ -102,8 +102,8 @@ fn kondo_force_on_a_flat_surface() {
 }
 
 /// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
-/// water at l0 = 0.1 mm) and an unknown model, pinning mode or eq. (37) direction, a force
-/// spread below l0, or a key the model does not read, is refused with its key.
+/// water at l0 = 0.1 mm) and an unknown model or eq. (37) direction, a Heaviside width of 0,
+/// or a key the model does not read, is refused with its key.
 #[test]
 fn wetting_scenarios_check_the_capillary_limit() {
     use nureru::scenario::Scenario;
@@ -125,9 +125,6 @@ fn wetting_scenarios_check_the_capillary_limit() {
         assert!(err.to_string().contains(says), "{err}");
     };
     let natsume = |line: &str| format!("young_angle_deg = 90.0\n{line}");
-    // An unknown pinning mode (METHOD A12).
-    let glue = natsume("pinning = \"glue\"");
-    refused("natsume", &glue, "wetting.pinning", "predictor, full");
     // An unknown direction of eq. (37) on the targets.
     let sideways = natsume("eq37_direction = \"tangent\"");
     refused(
@@ -142,9 +139,9 @@ fn wetting_scenarios_check_the_capillary_limit() {
         "wetting.eq37_direction",
         "natsume",
     );
-    // A force spread below one spacing.
-    let spread = natsume("force_spread = 0.5");
-    refused("natsume", &spread, "wetting.force_spread", "0.5");
+    // A Heaviside of no width.
+    let width0 = natsume("heaviside_width = 0.0");
+    refused("natsume", &width0, "wetting.heaviside_width", "> 0");
     // A setting the chosen model would ignore is refused, not dropped: a natsume key under
     // kondo, kondo's prescribed angle under natsume, a [wetting] table without a model.
     let width = "heaviside_width = 0.864";
@@ -166,10 +163,8 @@ fn wetting_scenarios_check_the_capillary_limit() {
     // An explicit `model = "none"` switches the whole table off, whatever it holds.
     Scenario::from_toml(&text("none", 1e-5), "w").expect("switched off");
     // The same keys at their defaults (as a run's scenario.toml writes them) are accepted.
-    let at_default = text("kondo", 1e-5).replace(
-        "[[geometry]]",
-        "r_wn = 3.1\npinning = \"predictor\"\n[[geometry]]",
-    );
+    let at_default =
+        text("kondo", 1e-5).replace("[[geometry]]", "r_wn = 3.1\nr_pin = 3.1\n[[geometry]]");
     Scenario::from_toml(&at_default, "w").expect("defaults are no setting");
     let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
     let lim = nureru::stability::limits(&sc, 1e-3);

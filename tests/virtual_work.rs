@@ -10,7 +10,7 @@ use nureru::scenario::wetting::WettingSpec;
 
 /// Caps of 20°, 30°, …, 160° on a plate, with the default detection parameters.
 fn caps() -> Vec<(f64, CapOnPlate)> {
-    let spec = WettingSpec::default();
+    let spec = WettingSpec::default().cap_reading();
     cap_angles()
         .into_iter()
         .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, &spec)))
@@ -58,7 +58,7 @@ fn natsume_forces_pull_harder_on_a_more_wettable_solid() {
     // solid enters only as K γ_l cos θ_Y S_w, normal to a flat wall, on the wetting targets
     // near the contact line, and the rate is 0.363 (60° cap) and 0.184 (90° cap), measured:
     // docs/natsume.md records the angles it holds.
-    let spec = WettingSpec::default();
+    let spec = WettingSpec::default().cap_reading();
     for theta in [60.0, 90.0] {
         let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
         let b = young_sensitivity(
@@ -81,7 +81,8 @@ fn eq37_along_the_normal_orders_the_solids_like_young() {
     let spec = WettingSpec {
         eq37_direction: "normal".into(),
         ..WettingSpec::default()
-    };
+    }
+    .cap_reading();
     let found: Vec<f64> = [30.0, 60.0, 90.0, 120.0, 150.0]
         .iter()
         .map(|&y| {

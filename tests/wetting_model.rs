@@ -47,19 +47,15 @@ fn classify(pos: &[Vec3], kind: &[Kind], nf: usize) -> (Vec<Local>, Vec<Vec<u32>
 
 #[test]
 fn calibration_factor_is_a_lattice_number() {
-    let k = calibration_factor(&classifier(1e-4), true);
-    let k2 = calibration_factor(&classifier(2e-4), true);
+    let k = calibration_factor(&classifier(1e-4));
+    let k2 = calibration_factor(&classifier(2e-4));
     assert!(
         (k - k2).abs() < 1e-9,
         "k_cal must not depend on l0: {k} vs {k2}"
     );
-    // METHOD §7.6 / §12.4: the literal model's effective γ is (0.75–1.05) γ_l on R = 10 l0.
-    let literal = calibration_factor(&classifier(1e-4), false);
-    assert!(
-        (1.0 / 1.05..=1.0 / 0.75).contains(&literal),
-        "literal k_cal {literal}"
-    );
-    assert!((1.0 / 1.05..=1.0 / 0.75).contains(&k), "smoothed k_cal {k}");
+    // docs/method.md §11.6: the model's effective γ is (0.75–1.05) γ_l on R = 10 l0
+    // (measured 1.2086).
+    assert!((1.0 / 1.05..=1.0 / 0.75).contains(&k), "k_cal {k}");
 }
 
 #[test]
@@ -116,8 +112,6 @@ fn flat_layer_is_neutral_and_only_its_top_layer_is_surface() {
         k: 1.0 / (L0 * 7.1801),
         k_cal: 1.0,
         heaviside_width: 0.75,
-        smooth_curvature: true,
-        spread_radius: 0.0,
         along_normal: false,
     };
     let c = Cloud {

@@ -35,7 +35,8 @@ fn settles_near_young(name: &str) -> Summary {
 
 /// The same with `--set` overrides (`key=value`, as on the command line).
 fn settles_near_young_with(name: &str, set: &[&str]) -> Summary {
-    let sc = builtin::load(name, &overrides(set)).expect("built-in scenario");
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    let sc = builtin::load(name, &set).expect("built-in scenario");
     let (theta, young, summary) = equilibrium_angle(sc, name);
     println!("{name}: θ/2 = {theta:.1}°, Young {young:.1}°");
     assert!(
@@ -69,47 +70,6 @@ fn glass_coarse_reaches_its_young_angle() {
 #[test]
 fn nylon_coarse_reaches_its_young_angle_with_eq37_along_the_normal() {
     let _ = settles_near_young_with("nylon-coarse", &["wetting.eq37_direction=normal"]);
-}
-
-/// Eq. (37) along n^in (`eq37_direction = "normal"`) with the force shared over the interface
-/// layer (`force_spread = 2.1`), both off by default: the paraffin drop stays on the plate and
-/// reaches Young's angle (measured 130.6°, Young 130.0°), where by default it jumps off.
-#[test]
-fn paraffin_coarse_reaches_its_young_angle_with_eq37_along_the_normal_and_spread() {
-    let set = ["wetting.eq37_direction=normal", "wetting.force_spread=2.1"];
-    let _ = settles_near_young_with("paraffin-coarse", &set);
-}
-
-/// The paraffin-coarse drop on the synthetic dispersive solid of Young angle `young`.
-fn synthetic_paraffin_coarse(young: f64, set: &[&str]) -> Scenario {
-    let text = builtin::text("paraffin-coarse")
-        .expect("built-in scenario")
-        .replace(
-            "solid = \"adjusted-paraffin\"",
-            &format!("young_angle_deg = {young:.1}"),
-        );
-    Scenario::from_toml_with_overrides(&text, "synthetic.toml", &overrides(set)).unwrap()
-}
-
-/// `--set` overrides as the scenario loader takes them.
-fn overrides(set: &[&str]) -> Vec<String> {
-    set.iter().map(|s| s.to_string()).collect()
-}
-
-/// The same with eq. (37) along n^in and the force shared over the interface layer (both off
-/// by default): the drop stays on the plate above 135° (measured 137.9°).
-#[test]
-fn a_150_degree_solid_gives_a_high_angle_with_eq37_along_the_normal_and_spread() {
-    let set = ["wetting.eq37_direction=normal", "wetting.force_spread=2.1"];
-    high_angle_on_150_degrees("p150-normal-spread", &set);
-}
-
-/// The drop of [`synthetic_paraffin_coarse`] on 150° measures above 135° (run in a directory
-/// named after `tag`).
-fn high_angle_on_150_degrees(tag: &str, set: &[&str]) {
-    let (theta, young, _) = equilibrium_angle(synthetic_paraffin_coarse(150.0, set), tag);
-    println!("150°: θ/2 = {theta:.1}°");
-    assert!(theta > 135.0 && young > 149.9, "θ = {theta:.1}°");
 }
 
 /// METHOD §12.7 test 2, first half: a free drop of R = 10 l0 without gravity shows 2γ/R in
@@ -177,124 +137,6 @@ fn free_drop_without_forces_stays_at_rest() {
         );
     }
     assert_eq!(d.series[3].radius_spread, d.radius_spread);
-}
-
-/// `wetting.force_spread = 2.1`: eq. (37)'s force shared with the liquid neighbours within
-/// 2.1 l0, so the pressure balances it where it has unknowns. On the free drop the surface
-/// force then does 0.02× the drop's surface energy γA in work over 2,000 steps instead of
-/// 0.72× (on the surface particle alone, the paper; a force that derives from the surface
-/// energy could do no more than the little a round lattice drop releases), and the drop keeps
-/// its Laplace pressure (ratio 1.054) and stays round (spread 4.63 %; 6.44 % without).
-#[test]
-fn a_spread_surface_force_stops_pumping_the_free_drop() {
-    let set = ["wetting.force_spread=2.1".to_string()];
-    let sc = reference_scenario(10.0, 2000, &set).unwrap();
-    let d = free_drop(sc, 500, 2000, false).expect("stable");
-    let end = d.series.last().expect("a sample at step 2000");
-    println!(
-        "work {:.4} γA, KE {:.4} γA, stages {:?}; core {:.1} Pa vs {:.1} Pa; spread {:.2} %",
-        end.work_over_surface,
-        end.kinetic_over_surface,
-        end.stage_gain_over_surface,
-        d.core_pressure,
-        d.laplace,
-        100.0 * d.radius_spread
-    );
-    assert!(
-        end.work_over_surface.abs() <= 0.1,
-        "surface-force work {:.3} γA",
-        end.work_over_surface
-    );
-    assert!(
-        (d.core_pressure / d.laplace - 1.0).abs() <= 0.10,
-        "core pressure {:.1} Pa vs {:.1} Pa",
-        d.core_pressure,
-        d.laplace
-    );
-    assert!(
-        d.radius_spread <= 0.05,
-        "radius spread {:.2} %",
-        100.0 * d.radius_spread
-    );
-}
-
-/// `pressure.gradient_form = "sum"` (off by default, `operators::adjoint_gradient`): with the
-/// gradient that is the negative adjoint of the PPE's divergence, the pressure correction
-/// takes kinetic energy out of the free drop instead of putting it in (over 1,000 steps
-/// −0.25 γA against +0.36 with the difference form of METHOD (I2)), and the spurious
-/// currents fall from 0.21 to 0.027 m/s rms (spread 0.72 % against 5.60 %). Not asserted
-/// here, because the calibration (`calibration_relaxed`) is the difference form's: the core
-/// pressure is 1.18× the Laplace pressure over steps 500–1,000 (1.09× over 500–2,000), and
-/// `nureru oscillate` finds the l = 2 mode 22 % faster than Rayleigh's (docs/known-problems.md).
-#[test]
-fn the_adjoint_gradient_takes_energy_out_of_the_free_drop() {
-    let set = [
-        "pressure.gradient_form=\"sum\"".to_string(),
-        "pressure.corrected_gradient=false".to_string(),
-    ];
-    let sc = reference_scenario(10.0, 1000, &set).unwrap();
-    let d = free_drop(sc, 500, 1000, false).expect("stable");
-    let end = d.series.last().expect("a sample at step 1000");
-    println!(
-        "stages {:?} γA; {:.4} m/s rms; core {:.1} Pa vs {:.1} Pa; spread {:.2} %",
-        end.stage_gain_over_surface,
-        d.speed_rms_max.0,
-        d.core_pressure,
-        d.laplace,
-        100.0 * d.radius_spread
-    );
-    let correction = end.stage_gain_over_surface[2];
-    assert!(correction < -0.1, "the correction added {correction:.3} γA");
-    assert!(
-        d.speed_rms_max.0 < 0.05,
-        "spurious currents {:.3} m/s rms",
-        d.speed_rms_max.0
-    );
-    assert!(
-        d.radius_spread <= 0.05,
-        "radius spread {:.2} %",
-        100.0 * d.radius_spread
-    );
-}
-
-/// METHOD A12's two readings of "velocity = 0" for inner particles. With V-pin
-/// (`wetting.pinning = "full"`) every particle pinned in a step ends it exactly where it
-/// started and at rest; with V-pred (the default) only its predicted velocity is the
-/// wall's, and the pressure correction still moves some of them.
-#[test]
-fn full_pinning_holds_inner_particles_and_predictor_pinning_does_not() {
-    use nureru::step::Simulation;
-    use std::collections::HashMap;
-    let moved = |pinning: &str| -> (usize, f64) {
-        let set = [format!("wetting.pinning=\"{pinning}\"")];
-        let sc = builtin::load("glass-coarse", &set).unwrap();
-        let mut sim = Simulation::new(sc).unwrap();
-        let (mut pinned, mut largest) = (0, 0.0f64);
-        for _ in 0..30 {
-            let p = &sim.particles;
-            let before: HashMap<_, _> = (0..p.n_fluid()).map(|i| (p.id[i], p.pos[i])).collect();
-            sim.step().expect("stable");
-            let p = &sim.particles;
-            for i in 0..p.n_fluid() {
-                if sim.surface.pinned.get(i).copied().unwrap_or(false) {
-                    pinned += 1;
-                    let d = (p.pos[i] - before[&p.id[i]])
-                        .norm()
-                        .max(p.vel[i].norm() * 1e-6);
-                    largest = largest.max(d);
-                }
-            }
-        }
-        (pinned, largest / sim.radii.l0)
-    };
-    let (n_full, d_full) = moved("full");
-    let (n_pred, d_pred) = moved("predictor");
-    assert!(n_full > 1000 && n_pred > 1000, "pinned {n_full}, {n_pred}");
-    assert_eq!(d_full, 0.0, "held particles moved by {d_full:e} l0");
-    assert!(
-        d_pred > 1e-4,
-        "V-pred particles moved by at most {d_pred:e} l0"
-    );
 }
 
 /// The Kondo drop given 30° on glass-coarse: C_sl pulls near-wall particles down, and a

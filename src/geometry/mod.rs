@@ -112,11 +112,7 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
     })
 }
 
-/// Sphere radius of a spherical cap of volume `v` and contact angle `theta` [rad].
-pub fn cap_radius(v: f64, theta: f64) -> f64 {
-    let c = theta.cos();
-    (3.0 * v / (std::f64::consts::PI * (2.0 - 3.0 * c + c * c * c))).cbrt()
-}
+pub use crate::cap::cap_radius;
 
 /// Solid particles of a plate or tank (None for fluid shapes).
 /// Solid particles of one shape and the shape's rotation.

@@ -3,7 +3,6 @@
 //! All operators take the neighbour indices of one particle and read positions, velocities,
 //! pressures and kinds from slices; they are pure and run in parallel over particles.
 
-pub mod adjoint_gradient;
 pub mod collision;
 pub mod iribe_nakaza2010;
 pub mod koshizuka_oka1996;
@@ -72,7 +71,7 @@ pub fn for_each_pair(
 }
 
 /// `(d/n0) Σ_j g(j, |r_ij|) r_ij / r_ij² w(r_ij)` over liquid and wall neighbours: the pair
-/// sum of the gradients (L2), (L6), (I2) and of the sum form of [`adjoint_gradient`].
+/// sum of the gradients (L2), (L6), (I2).
 pub fn gradient_pair_sum(
     i: usize,
     nbrs: &[u32],

@@ -9,6 +9,7 @@ mod run;
 mod table;
 
 pub use chart::{LinePlot, PALETTE, Series, SeriesKind, TITLE_BAND_PX, line_plot};
+pub(crate) use run::json_number;
 pub use run::{PLOT_SIZE, SweepPoint, check_run_dir, plot_run, sweep_plot};
 pub use table::SeriesTable;
 

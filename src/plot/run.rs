@@ -187,7 +187,15 @@ fn young_angle(run_dir: &Path) -> Option<f64> {
 fn summary_number(run_dir: &Path, keys: &[&str]) -> Option<f64> {
     let text = std::fs::read_to_string(run_dir.join("summary.json")).ok()?;
     let v: serde_json::Value = serde_json::from_str(&text).ok()?;
-    crate::report::text::num(&v, keys)
+    json_number(&v, keys)
+}
+
+/// A finite number at a path of object keys of a JSON value, e.g. `["particles", "fluid"]`.
+pub(crate) fn json_number(v: &serde_json::Value, keys: &[&str]) -> Option<f64> {
+    keys.iter()
+        .try_fold(v, |v, k| v.get(k))?
+        .as_f64()
+        .filter(|x| x.is_finite())
 }
 
 fn finite_extent(v: &[f64]) -> Option<(f64, f64)> {

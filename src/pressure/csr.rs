@@ -14,6 +14,14 @@ pub struct Csr {
 }
 
 impl Csr {
+    /// The Jacobi preconditioner D⁻¹ (1 where a diagonal entry is 0).
+    pub fn jacobi(&self) -> Vec<f64> {
+        self.diagonal()
+            .iter()
+            .map(|&d| if d != 0.0 { 1.0 / d } else { 1.0 })
+            .collect()
+    }
+
     /// Number of rows.
     pub fn n(&self) -> usize {
         self.row_ptr.len().saturating_sub(1)

@@ -48,7 +48,7 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
             converged: rnorm <= tol * bnorm,
         };
     }
-    let inv_diag = jacobi(a);
+    let inv_diag = a.jacobi();
     let mut r = vec![0.0; n];
     a.mul(x, &mut r);
     for (ri, bi) in r.iter_mut().zip(b) {
@@ -78,14 +78,6 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol: f64, max_iter: u32) -> Solv
         residual: rnorm / bnorm,
         converged: rnorm <= tol * bnorm,
     }
-}
-
-/// The Jacobi preconditioner D⁻¹ (1 where a diagonal entry is 0).
-pub(super) fn jacobi(a: &Csr) -> Vec<f64> {
-    a.diagonal()
-        .iter()
-        .map(|&d| if d != 0.0 { 1.0 / d } else { 1.0 })
-        .collect()
 }
 
 /// `q = A p`, returning `p·q` (chunked, deterministic).

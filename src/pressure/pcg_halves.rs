@@ -175,7 +175,7 @@ pub fn solve(a: &Csr, b: &[f64], x: &mut [f64], tol_abs: f64, max_iter: u32) -> 
     // and the half that finishes first spins at every barrier.
     let half_nnz = a.row_ptr[n] / 2;
     let mid = a.row_ptr.partition_point(|&k| k < half_nnz).clamp(1, n - 1);
-    let inv_diag = super::pcg::jacobi(a);
+    let inv_diag = a.jacobi();
     // r = b − A x, z = D⁻¹ r, p = z (row by row: no reduction involved).
     let r: Vec<f64> = (0..n).map(|i| b[i] - a.row_dot(i, x)).collect();
     let z: Vec<f64> = r.iter().zip(&inv_diag).map(|(r, d)| r * d).collect();

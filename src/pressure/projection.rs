@@ -14,6 +14,7 @@
 
 use crate::kernel::LatticeConstants;
 use crate::particles::Vec3;
+use crate::pressure::tanaka_masunaga2010::NO_ROW;
 use crate::reduce::dot;
 use rayon::prelude::*;
 
@@ -58,6 +59,10 @@ pub struct Operator {
     mov_start: Vec<u32>,
     mov_row: Vec<u32>,
     mov_coef: Vec<Vec3>,
+    /// Particle index of each row.
+    row_particle: Vec<u32>,
+    /// Row of each mover ([`NO_ROW`] for a Dirichlet liquid particle).
+    mover_row: Vec<u32>,
 }
 
 impl Operator {
@@ -128,6 +133,13 @@ impl Operator {
             op.row_coef.extend_from_slice(&coef);
         }
         op.transpose(n_movers);
+        op.row_particle = row_particle.to_vec();
+        op.mover_row = vec![NO_ROW; n_movers];
+        for (r, &j) in row_particle.iter().enumerate() {
+            if (j as usize) < n_movers {
+                op.mover_row[j as usize] = r as u32;
+            }
+        }
         op
     }
 
@@ -199,24 +211,64 @@ impl Operator {
         });
     }
 
-    /// Diagonal of A Aᵀ.
-    pub fn diag(&self) -> Vec<f64> {
+    /// Pair entries (weight |a_jk|², the other row or [`NO_ROW`]) of row `j`'s pressure
+    /// stabiliser K: the liquid neighbours of the row, itself excluded.
+    fn stabiliser_pairs(&self, j: usize) -> impl Iterator<Item = (f64, u32)> + '_ {
+        let me = self.row_particle[j];
+        (self.row_start[j] as usize..self.row_start[j + 1] as usize)
+            .filter(move |&e| self.row_mover[e] != me)
+            .map(move |e| {
+                let k = self.row_mover[e] as usize;
+                (self.row_coef[e].norm_squared(), self.mover_row[k])
+            })
+    }
+
+    /// `(A Aᵀ + β K) p` into `out` (`t` is scratch over movers). K is the pair Laplacian
+    /// `(K p)_j = Σ_k |a_jk|² (p_j − p_k)` over the row's liquid neighbours k, a Dirichlet
+    /// neighbour counting with p_k = 0: symmetric positive semi-definite, it gives the
+    /// alternating (checkerboard) pressure modes that A Aᵀ leaves free a stiffness of their
+    /// own (Brezzi–Pitkäranta pressure stabilisation, docs/resting-drop.md).
+    pub fn normal_mul_into(&self, p: &[f64], beta: f64, t: &mut [Vec3], out: &mut [f64]) {
+        self.transpose_mul_into(p, t);
+        self.divergence_into(t, out);
+        if beta == 0.0 {
+            return;
+        }
+        out.par_chunks_mut(CHUNK).enumerate().for_each(|(c, oc)| {
+            for (i, o) in oc.iter_mut().enumerate() {
+                let j = c * CHUNK + i;
+                let mut s = 0.0;
+                for (w, r) in self.stabiliser_pairs(j) {
+                    let pk = if r == NO_ROW { 0.0 } else { p[r as usize] };
+                    s += w * (p[j] - pk);
+                }
+                *o += beta * s;
+            }
+        });
+    }
+
+    /// Diagonal of A Aᵀ + β K.
+    pub fn diag(&self, beta: f64) -> Vec<f64> {
         (0..self.n_rows())
             .into_par_iter()
             .map(|j| {
-                (self.row_start[j] as usize..self.row_start[j + 1] as usize)
+                let a: f64 = (self.row_start[j] as usize..self.row_start[j + 1] as usize)
                     .map(|e| self.row_coef[e].norm_squared())
-                    .sum()
+                    .sum();
+                let k: f64 = self.stabiliser_pairs(j).map(|(w, _)| w).sum();
+                a + beta * k
             })
             .collect()
     }
 }
 
-/// Solve `(scale A Aᵀ + shift I) x = b` by Jacobi-preconditioned CG from `x`, to
+/// Solve `(scale (A Aᵀ + β K) + shift I) x = b` by Jacobi-preconditioned CG from `x`, to
 /// `‖r‖ ≤ tol ‖b‖`; returns (iterations, relative residual).
+#[allow(clippy::too_many_arguments)]
 pub fn solve(
     op: &Operator,
     scale: f64,
+    beta: f64,
     shift: f64,
     b: &[f64],
     x: &mut [f64],
@@ -231,8 +283,7 @@ pub fn solve(
     }
     let mut t = vec![Vec3::zeros(); op.n_movers()];
     let mul = |p: &[f64], t: &mut [Vec3], q: &mut [f64]| {
-        op.transpose_mul_into(p, t);
-        op.divergence_into(t, q);
+        op.normal_mul_into(p, beta, t, q);
         q.par_chunks_mut(CHUNK)
             .zip(p.par_chunks(CHUNK))
             .for_each(|(qc, pc)| {
@@ -242,7 +293,7 @@ pub fn solve(
             });
     };
     let inv: Vec<f64> = op
-        .diag()
+        .diag(beta)
         .iter()
         .map(|d| 1.0 / (scale * d + shift))
         .collect();
@@ -353,7 +404,7 @@ mod tests {
         let op = operator(&pos, &near, re, kappa);
         let b: Vec<f64> = (0..pos.len()).map(|i| (0.11 * i as f64).sin()).collect();
         let mut x = vec![0.0; b.len()];
-        let (its, res) = solve(&op, 2.0, 0.5, &b, &mut x, 1e-8, 500);
+        let (its, res) = solve(&op, 2.0, 0.0, 0.5, &b, &mut x, 1e-8, 500);
         let mut t = vec![Vec3::zeros(); pos.len()];
         op.transpose_mul_into(&x, &mut t);
         let mut q = vec![0.0; b.len()];
@@ -368,5 +419,52 @@ mod tests {
         let bn: f64 = b.iter().map(|v| v * v).sum::<f64>().sqrt();
         assert!(its < 500 && res <= 1e-8, "{its} iterations, residual {res}");
         assert!(r <= 1.1e-8 * bn, "true residual {r}");
+    }
+    /// The stabiliser K is symmetric positive semi-definite, and it stiffens the alternating
+    /// pressure mode that A Aᵀ leaves free: at the centre of the block, (A Aᵀ p) = 0 for
+    /// p = (−1)^(i+j+k) while ((A Aᵀ + K) p) is of the order of the diagonal.
+    #[test]
+    fn the_stabiliser_closes_the_checkerboard_mode() {
+        let re = 2.1;
+        let (pos, near, kappa) = block(re);
+        let op = operator(&pos, &near, re, kappa);
+        let n = pos.len();
+        let mut t = vec![Vec3::zeros(); n];
+        let mul = |p: &[f64], beta: f64, t: &mut [Vec3]| {
+            let mut q = vec![0.0; n];
+            op.normal_mul_into(p, beta, t, &mut q);
+            q
+        };
+        let a: Vec<f64> = (0..n).map(|i| (0.37 * i as f64).cos()).collect();
+        let b: Vec<f64> = (0..n).map(|i| (1.9 * i as f64).sin()).collect();
+        let (ka, kb) = (mul(&a, 1.0, &mut t), mul(&b, 1.0, &mut t));
+        let (aa, ab) = (mul(&a, 0.0, &mut t), mul(&b, 0.0, &mut t));
+        let k = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(u, v)| u - v).collect::<Vec<_>>();
+        let (ka, kb) = (k(&ka, &aa), k(&kb, &ab));
+        let sym = (dot(&b, &ka) - dot(&a, &kb)).abs();
+        assert!(sym < 1e-10 * dot(&a, &ka).abs(), "asymmetry {sym}");
+        assert!(dot(&a, &ka) > 0.0 && dot(&b, &kb) > 0.0);
+        let centre = pos
+            .iter()
+            .position(|p| *p == Vec3::new(4.0, 4.0, 4.0))
+            .unwrap();
+        let cb: Vec<f64> = pos
+            .iter()
+            .map(|p| {
+                if (p.x + p.y + p.z) as i64 % 2 == 0 {
+                    1.0
+                } else {
+                    -1.0
+                }
+            })
+            .collect();
+        let d = op.diag(0.0)[centre];
+        let free = mul(&cb, 0.0, &mut t)[centre];
+        let held = mul(&cb, 1.0, &mut t)[centre];
+        assert!(free.abs() < 1e-12 * d, "A Aᵀ p = {free}");
+        assert!(
+            held.abs() > 0.2 * d,
+            "(A Aᵀ + K) p = {held} against diagonal {d}"
+        );
     }
 }

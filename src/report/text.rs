@@ -12,12 +12,7 @@ pub(crate) const ANGLE_KEYS: [(&str, &str); 3] = [
 ];
 
 /// A finite number at a path of object keys, e.g. `["particles", "fluid"]`.
-pub(crate) fn num(v: &Value, keys: &[&str]) -> Option<f64> {
-    keys.iter()
-        .try_fold(v, |v, k| v.get(k))?
-        .as_f64()
-        .filter(|x| x.is_finite())
-}
+pub(crate) use crate::plot::json_number as num;
 
 /// A string at a top-level key.
 pub(crate) fn text<'a>(v: &'a Value, key: &str) -> Option<&'a str> {

@@ -10,7 +10,7 @@
 //! contact-line force that is too strong. The work of the surface force is kept per class
 //! (wetting targets, METHOD §7.2, and every other particle) to show where it goes in.
 
-use crate::measure::cap_volume;
+use crate::cap::cap_volume;
 use serde::Serialize;
 
 /// Surface free energy [J] of a spherical cap of volume `v` [m³] and contact angle `theta`

@@ -58,7 +58,7 @@ fn estimate(g: &Geometry, l0: f64) -> (f64, f64) {
             let c = th.cos();
             let r = match (radius, volume) {
                 (Some(r), _) => *r,
-                (None, Some(v)) => crate::geometry::cap_radius(*v, th),
+                (None, Some(v)) => crate::cap::cap_radius(*v, th),
                 (None, None) => 0.0,
             };
             let v = PI * r.powi(3) * (2.0 - 3.0 * c + c * c * c) / 3.0;

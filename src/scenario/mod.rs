@@ -145,10 +145,13 @@ pub struct PressureParams {
     /// Use the Iribe–Nakaza corrective matrix M^{-1} in the pressure gradient (L6);
     /// false gives the plain Koshizuka–Oka gradient (L2).
     pub corrected_gradient: bool,
-    /// Pair term of the pressure gradient: `"difference"` (P_j − P_i, (L2) / (I2), METHOD)
-    /// or `"sum"` (P_i + P_j, the negative adjoint of the divergence (L3),
-    /// `operators::adjoint_gradient`; needs `corrected_gradient = false`).
+    /// Pressure step: `"difference"` (the Laplacian PPE with the P_j − P_i gradient,
+    /// docs/method.md §6–§8) or `"consistent"` (the projection whose gradient is the negative
+    /// adjoint of its divergence, docs/method.md §9).
     pub gradient_form: String,
+    /// Weight β of the pair-Laplacian pressure stabilisation of the consistent projection
+    /// (`crate::pressure::projection::Operator::normal_mul_into`; 0 = off; 1 by default).
+    pub stabilisation: f64,
     /// Collision distance in l0 for the pairwise collision model (0 = off; not in the
     /// paper, standard MPS practice, see `operators::collision`).
     pub collision_distance: f64,
@@ -415,6 +418,7 @@ impl Default for PressureParams {
             monaghan_power: 4,
             corrected_gradient: true,
             gradient_form: "difference".into(),
+            stabilisation: 1.0,
             collision_distance: 0.8,
             wall_collision_distance: 0.9,
             collision_restitution: 0.2,

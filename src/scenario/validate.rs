@@ -166,6 +166,7 @@ pub fn validate(sc: &Scenario) -> Check {
     }
     non_negative("pressure.gamma_tm", p.gamma_tm)?;
     non_negative("pressure.compressibility", p.compressibility)?;
+    non_negative("pressure.stabilisation", p.stabilisation)?;
     if !(p.beta > 0.0 && p.beta < 1.0) {
         return Err((
             "pressure.beta".into(),
@@ -193,20 +194,12 @@ pub fn validate(sc: &Scenario) -> Check {
             ));
         }
     }
-    match (p.gradient_form.as_str(), p.corrected_gradient) {
-        ("difference", _) | ("sum", false) | ("consistent", _) => {}
-        ("sum", true) => {
+    match p.gradient_form.as_str() {
+        "difference" | "consistent" => {}
+        other => {
             return Err((
                 "pressure.gradient_form".into(),
-                "`sum` is the adjoint of the plain divergence (L3) and takes no M^-1: \
-                 set pressure.corrected_gradient = false with it"
-                    .into(),
-            ));
-        }
-        (other, _) => {
-            return Err((
-                "pressure.gradient_form".into(),
-                format!("unknown form `{other}`; known: difference, sum, consistent"),
+                format!("unknown form `{other}`; known: difference, consistent"),
             ));
         }
     }

@@ -2,14 +2,17 @@
 //! wets, and the detection parameters of METHOD §7.1–§7.2 (defaults from METHOD §9.2).
 
 use super::Scenario;
+use crate::kernel::Radii;
+use crate::models::SurfaceForce;
 use crate::models::kitazaki_hata1972::{self as kh, SurfaceEnergy};
+use crate::models::surface_tension::classify::Classifier;
+use crate::models::surface_tension::kondo2007::{KondoForce, PotentialConstants};
+use crate::models::surface_tension::natsume2022;
+use crate::models::surface_tension::virtual_work::Reading;
 use serde::{Deserialize, Serialize};
 
 /// Known model names.
 pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
-
-/// Known pinning modes of inner particles (METHOD A12: V-pred, V-pin).
-pub const PINNING: &[&str] = &["predictor", "full"];
 
 /// Known directions of eq. (37)'s force on the wetting targets (`eq37_direction`).
 pub const EQ37_DIRECTIONS: &[&str] = &["force", "normal"];
@@ -47,11 +50,6 @@ pub struct WettingSpec {
     /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred, METHOD
     /// A12); 0 switches pinning off.
     pub r_pin: f64,
-    /// How pinned inner particles are held (METHOD §7.2, A12): `predictor` (V-pred, the
-    /// default: u* = u_wall before the PPE, the pressure correction may still move them) or
-    /// `full` (V-pin, the literal reading: also u^{k+1} = u_wall and no correction or
-    /// collision move, so they stay where they are until they turn free-surface).
-    pub pinning: String,
     /// Width Dx of the Heaviside of eq. (38) (0.75, I8).
     pub heaviside_width: f64,
     /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
@@ -59,18 +57,9 @@ pub struct WettingSpec {
     pub calibrate: bool,
     /// With `calibrate`: the relaxed-drop factor of METHOD §12.4 on top of the lattice-sphere
     /// k_cal (the part of the surface force the MPS projection does not turn into pressure;
-    /// measured by `nureru calibrate`, default [`crate::calibrate::RELAXED_FACTOR`]; 1 = the
+    /// measured by `nureru calibrate`, default [`natsume2022::RELAXED_FACTOR`](crate::models::surface_tension::natsume2022::RELAXED_FACTOR); 1 = the
     /// static lattice-sphere calibration only).
     pub calibration_relaxed: f64,
-    /// Average the curvature factor of eq. (37) over each surface particle's free-surface
-    /// neighbours (a deviation from the paper that removes the lattice noise of the
-    /// per-particle `<sin φ>`; false = the literal eq. 37).
-    pub smooth_curvature: bool,
-    /// Spread eq. (37)'s force of each surface particle over its liquid neighbours within
-    /// this radius [l0] (kernel-weighted, total kept; pinned inner particles take none), so
-    /// that particles with a PPE unknown carry part of it and the pressure balances it (a
-    /// deviation; 0 = on the surface particle alone, as in the paper). `natsume` only.
-    pub force_spread: f64,
     /// Direction of eq. (37)'s force on the wetting targets: `force` (along F_i of eq. 36,
     /// the second line of eq. 37 read literally, the default) or `normal` (along n^in with
     /// the normal part F_i · n^in, the first line: `d (P^n − P^n|flat) / h n^in`, P^n the
@@ -84,6 +73,68 @@ impl WettingSpec {
     pub fn eq37_along_normal(&self) -> bool {
         self.eq37_direction == "normal"
     }
+
+    /// The classifier of this table for spacing `l0` (lengths from l0 units to metres), with
+    /// α0 computed on the lattice.
+    pub fn classifier(&self, l0: f64) -> Classifier {
+        Classifier {
+            l0,
+            re_st: self.re_st * l0,
+            alpha0: PotentialConstants::compute(l0, self.re_st * l0).alpha0,
+            eta: self.eta,
+            beta1: self.beta1,
+            beta2: self.beta2,
+            marrone_h: self.marrone_h * l0,
+            r_wn: self.r_wn * l0,
+            r_pin: self.r_pin * l0,
+        }
+    }
+
+    /// What the static virtual-work test reads of this table (lengths in l0).
+    pub fn cap_reading(&self) -> Reading {
+        Reading {
+            classifier: self.classifier(1.0),
+            heaviside_width: self.heaviside_width,
+            along_normal: self.eq37_along_normal(),
+        }
+    }
+}
+
+/// The surface-force models a scenario's `[wetting]` selects (none, `kondo` or `natsume`).
+/// Errors name the scenario key.
+pub fn surface_models(
+    sc: &super::Scenario,
+    radii: &Radii,
+) -> Result<Vec<Box<dyn SurfaceForce>>, (String, String)> {
+    let Some(res) = sc.resolve_wetting()? else {
+        return Ok(Vec::new());
+    };
+    let (w, l0) = (&sc.wetting, radii.l0);
+    Ok(match w.model.as_str() {
+        "kondo" => vec![Box::new(KondoForce::new(
+            res.gamma_l,
+            res.kondo_angle_deg.unwrap_or(90.0),
+            l0,
+            w.re_st * l0,
+        ))],
+        "natsume" => {
+            let energies = natsume2022::Energies {
+                gamma_l: res.gamma_l,
+                gamma_s: res.gamma_s,
+                gamma_sl: res.gamma_sl,
+            };
+            vec![Box::new(
+                natsume2022::NatsumeForce::new(
+                    w.classifier(l0),
+                    energies,
+                    w.calibrate.then_some(w.calibration_relaxed),
+                    w.heaviside_width,
+                )
+                .along_normal(w.eq37_along_normal()),
+            )]
+        }
+        _ => Vec::new(),
+    })
 }
 
 impl Default for WettingSpec {
@@ -100,12 +151,9 @@ impl Default for WettingSpec {
             marrone_h: 1.05,
             r_wn: 3.1,
             r_pin: 3.1,
-            pinning: "predictor".into(),
             heaviside_width: 0.75,
             calibrate: true,
-            calibration_relaxed: crate::calibrate::RELAXED_FACTOR,
-            smooth_curvature: true,
-            force_spread: 0.0,
+            calibration_relaxed: crate::models::surface_tension::natsume2022::RELAXED_FACTOR,
             eq37_direction: "force".into(),
         }
     }
@@ -343,28 +391,12 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             ),
         ));
     }
-    if !(w.force_spread == 0.0 || (w.force_spread >= 1.0 && w.force_spread <= r_max)) {
-        return Err((
-            "wetting.force_spread".into(),
-            format!(
-                "must be 0 (off) or in [1, {r_max}] l0, got {}",
-                w.force_spread
-            ),
-        ));
-    }
     one_of(
         "eq37_direction",
         &w.eq37_direction,
         EQ37_DIRECTIONS,
         "direction",
         "eq. 37's second and first line",
-    )?;
-    one_of(
-        "pinning",
-        &w.pinning,
-        PINNING,
-        "pinning",
-        "METHOD A12: V-pred, V-pin",
     )?;
     for (key, v) in [("eta", w.eta), ("beta1", w.beta1), ("beta2", w.beta2)] {
         if !(v > 0.0 && v < 1.0) {

@@ -73,6 +73,7 @@ impl Simulation {
         let (iterations, residual) = projection::solve(
             &op,
             dt / rho,
+            pp.stabilisation,
             pp.compressibility / dt,
             &b,
             &mut x,

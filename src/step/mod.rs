@@ -110,7 +110,7 @@ impl Simulation {
         full.extend_from_slice(&order);
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
-        sim.forces = crate::models::from_scenario(&sim.scenario, &sim.radii)?;
+        sim.forces = crate::scenario::wetting::surface_models(&sim.scenario, &sim.radii)?;
         if sim.scenario.pressure.gradient_form == "consistent" {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
         }
@@ -365,14 +365,6 @@ impl Simulation {
         [gain, self.collide(dt)]
     }
 
-    /// The flags of the fluid particles held at the wall's velocity through the whole step
-    /// (V-pin, `wetting.pinning = "full"`, METHOD A12): no collision and no
-    /// pressure-correction move, so `u^{k+1} = u_wall` and `r^{k+1} = r^k + dt u_wall`.
-    /// None under V-pred. Read through [`is_held`].
-    fn held(&self) -> Option<&[bool]> {
-        (self.scenario.wetting.pinning == "full").then_some(&self.surface.pinned[..])
-    }
-
     /// Step 3b: collisions of particles closer than the collision distance (at r*); returns
     /// the kinetic energy they added [J] (negative where they take it out).
     fn collide(&mut self, dt: f64) -> f64 {
@@ -386,15 +378,10 @@ impl Simulation {
             restitution: pp.collision_restitution,
         };
         let nf = self.particles.n_fluid();
-        let (p, nl, held) = (&self.particles, &self.nl, self.held());
+        let (p, nl) = (&self.particles, &self.nl);
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
-            .map(|i| {
-                if is_held(held, i) {
-                    return Vec3::zeros();
-                }
-                model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind)
-            })
+            .map(|i| model.velocity_change(i, nl.near(i), &p.pos, &p.vel, &p.kind))
             .collect();
         self.apply_velocity_change(&du, dt)
     }
@@ -429,11 +416,6 @@ impl Simulation {
             self.free_surface[i as usize] = dirichlet[s];
         }
     }
-}
-
-/// Whether fluid particle i is held under V-pin (see [`Simulation::held`]).
-fn is_held(held: Option<&[bool]>, i: usize) -> bool {
-    held.is_some_and(|h| h.get(i).copied().unwrap_or(false))
 }
 
 fn ms(t: Instant) -> f64 {

@@ -3,11 +3,11 @@
 //! (I2). The consistent projection (`pressure.gradient_form = "consistent"`) replaces
 //! steps 5–6 in `consistent.rs`.
 
-use super::{Simulation, is_held};
+use super::Simulation;
 use crate::free_surface::DirichletTest;
 use crate::kernel::weight;
 use crate::operators::monaghan2000::Repulsion;
-use crate::operators::{Cloud, adjoint_gradient, iribe_nakaza2010, koshizuka_oka1996 as ko};
+use crate::operators::{Cloud, iribe_nakaza2010, koshizuka_oka1996 as ko};
 use crate::particles::{Kind, Vec3};
 use crate::pressure::tanaka_masunaga2010::{self as tm, NO_ROW, Row, Source};
 use rayon::prelude::*;
@@ -149,37 +149,22 @@ impl Simulation {
             w_l0: weight(r.l0, r.grad.re),
             re: r.grad.re,
         };
-        // The sum form pairs with the divergence of the PPE source, so it sees that
-        // divergence's neighbours: every wall, with a pressure row or not.
-        let sum_form = pp.gradient_form == "sum";
-        let c = if sum_form {
-            self.cloud()
-        } else {
-            self.pressure_cloud()
-        };
+        let c = self.pressure_cloud();
         let (nl, press) = (&self.nl, &self.particles.press);
         let rho = self.liquid.density;
         let corrected = pp.corrected_gradient;
-        let held = self.held();
         let du: Vec<Vec3> = (0..nf)
             .into_par_iter()
             .map(|i| {
-                if is_held(held, i) {
-                    return Vec3::zeros();
-                }
-                let g = if sum_form {
-                    adjoint_gradient::pressure_gradient(i, nl.near(i), &c, press, &r.grad, &rep)
-                } else {
-                    iribe_nakaza2010::pressure_gradient(
-                        i,
-                        nl.near(i),
-                        &c,
-                        press,
-                        &r.grad,
-                        &rep,
-                        corrected,
-                    )
-                };
+                let g = iribe_nakaza2010::pressure_gradient(
+                    i,
+                    nl.near(i),
+                    &c,
+                    press,
+                    &r.grad,
+                    &rep,
+                    corrected,
+                );
                 g * (-dt / rho)
             })
             .collect();

@@ -51,7 +51,7 @@ pub struct SweepArgs {
     pub force: bool,
     /// Override a value of every case's scenario, e.g. --set pressure.gamma_tm=0.01
     /// (repeatable; each case's scenario.toml records it). A key only one model reads, such
-    /// as wetting.force_spread, needs --models with that model alone.
+    /// as wetting.heaviside_width, needs --models with that model alone.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// The drop each case starts from: the paper's hemisphere, or the cap of the case's Young
@@ -111,7 +111,7 @@ fn young_cap_volume(theta: f64, l0: f64) -> f64 {
     let target = 2.0 / 3.0 * PI * r.powi(3) + 0.5 * PI * r * r * l0;
     let mut v = 2.0 / 3.0 * PI * r.powi(3);
     for _ in 0..50 {
-        let a = crate::geometry::cap_radius(v, theta) * theta.sin();
+        let a = crate::cap::cap_radius(v, theta) * theta.sin();
         v = target - 0.5 * PI * a * a * l0;
     }
     v
@@ -300,7 +300,7 @@ fn static_angles(models: &[String], angles: &[f64], plan: &Plan) -> Result<Vec<O
             model,
             &forced,
             1e-3 / plan.l0,
-            &spec,
+            &spec.cap_reading(),
         ));
     }
     Ok(out)
@@ -391,20 +391,23 @@ mod tests {
             e
         };
         // A value the model reads but cannot take: its key, and no hint.
-        let e = err(&["natsume"], "wetting.force_spread=0.5");
+        let e = err(&["natsume"], "wetting.heaviside_width=0");
         assert!(
-            e.contains("wetting.force_spread") && !e.contains("--models"),
+            e.contains("wetting.heaviside_width") && !e.contains("--models"),
             "{e}"
         );
         // A key only natsume reads, swept with both models: the error says to use --models.
-        let e = err(&["natsume", "kondo"], "wetting.force_spread=2.1");
+        let e = err(&["natsume", "kondo"], "wetting.heaviside_width=0.864");
         assert!(
-            e.contains("wetting.force_spread") && e.contains("--models"),
+            e.contains("wetting.heaviside_width") && e.contains("--models"),
             "{e}"
         );
         // An unknown key is a typo, not a key of the other model: no hint.
-        let e = err(&["kondo"], "wetting.force_sprad=2.1");
-        assert!(e.contains("force_sprad") && !e.contains("--models"), "{e}");
+        let e = err(&["kondo"], "wetting.heaviside_widht=0.864");
+        assert!(
+            e.contains("heaviside_widht") && !e.contains("--models"),
+            "{e}"
+        );
     }
 
     /// Every case gets its model's static angle, in case order, at the drop's resolution

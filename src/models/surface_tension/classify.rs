@@ -91,22 +91,6 @@ impl Local {
 }
 
 impl Classifier {
-    /// The classifier of a scenario's `[wetting]` table for spacing `l0` (lengths from l0
-    /// units to metres), with α0 computed on the lattice.
-    pub fn from_spec(w: &crate::scenario::wetting::WettingSpec, l0: f64) -> Self {
-        Self {
-            l0,
-            re_st: w.re_st * l0,
-            alpha0: super::kondo2007::PotentialConstants::compute(l0, w.re_st * l0).alpha0,
-            eta: w.eta,
-            beta1: w.beta1,
-            beta2: w.beta2,
-            marrone_h: w.marrone_h * l0,
-            r_wn: w.r_wn * l0,
-            r_pin: w.r_pin * l0,
-        }
-    }
-
     /// Classify liquid particle i from its neighbours within r_e^st (`all`, any kind) and
     /// within the gradient radius (`near`, for M_i and Marrone with `grad`).
     pub fn local(

@@ -70,10 +70,10 @@ pub fn curvature(
 /// Eq. (37) on every liquid particle: `F^surf_i = factor_i F_i` [N/m³] for the particles
 /// where `potential(i)` gives F_i [N], with the curvature factor computed from the normal
 /// `normal(i)` (n^in of eq. 23 for the paper's models) and the free-surface neighbours
-/// (`locals[j].class.is_surface()`) within `re` in `all(i)`. With `smooth` the factor is
-/// averaged over i and those neighbours with the kernel weight of eq. (4) (a deviation that
-/// removes the lattice noise of the per-particle `<sin φ>`). Returns the forces and the
-/// number of clamped particles.
+/// (`locals[j].class.is_surface()`) within `re` in `all(i)`. The factor is averaged over i
+/// (weight 1) and those neighbours (the kernel weight of eq. 4): a departure that removes the
+/// lattice noise of the per-particle `<sin φ>` (docs/method.md §11.5). Returns the forces and
+/// the number of clamped particles.
 pub fn forces<'a>(
     locals: &[Local],
     normal: impl Fn(usize) -> Vec3 + Sync,
@@ -81,7 +81,6 @@ pub fn forces<'a>(
     all: impl Fn(usize) -> &'a [u32] + Sync,
     c: &Cloud,
     (l0, re): (f64, f64),
-    smooth: bool,
 ) -> (Vec<Vec3>, usize) {
     let surface_nbrs = |i: usize| {
         let p = c.pos[i];
@@ -108,9 +107,6 @@ pub fn forces<'a>(
             let Some(f) = potential(i) else {
                 return Vec3::zeros();
             };
-            if !smooth {
-                return f * k[i].factor;
-            }
             let (mut sum, mut wsum) = (k[i].factor, 1.0);
             for j in surface_nbrs(i) {
                 let w = weight((c.pos[j] - c.pos[i]).norm(), re);
@@ -121,110 +117,4 @@ pub fn forces<'a>(
         })
         .collect();
     (f, k.iter().filter(|k| k.clamped).count())
-}
-
-/// Eq. (37)'s force spread over the interface layer (`[wetting] force_spread`, a deviation):
-/// the force `f[i]` of each particle is shared among i and its liquid neighbours j within
-/// `re` (those with `receives(j)`) in the proportions `w(r_ij) / W_i`, `W_i = 1 + Σ_j w(r_ij)`
-/// (eq. 4 weights, 1 for i itself), so the total force is kept. The paper puts all of it on
-/// the free-surface particle i, whose pressure is the Dirichlet 0 of the PPE: the projection
-/// can then balance it only through the pressure of the layer below, a step from 0 to the
-/// Laplace pressure over one l0 that the gradient resolves differently at every particle.
-/// Spread as a force density over a layer (the thickness h of eq. 37's first line), it
-/// reaches particles that carry a PPE unknown, and the pressure balances it there. `nbrs(i)`
-/// must be symmetric among the liquid particles `0..f.len()`; a particle that does not
-/// receive keeps no share, and one with nobody to receive keeps its own force.
-pub fn spread_over_layer<'a>(
-    f: &[Vec3],
-    receives: impl Fn(usize) -> bool + Sync,
-    nbrs: impl Fn(usize) -> &'a [u32] + Sync,
-    pos: &[Vec3],
-    re: f64,
-) -> Vec<Vec3> {
-    let n = f.len();
-    let shares = |i: usize| {
-        nbrs(i).iter().filter_map(move |&j| {
-            let j = j as usize;
-            if j >= n || j == i {
-                return None;
-            }
-            let w = weight((pos[j] - pos[i]).norm(), re);
-            (w > 0.0).then_some((j, w))
-        })
-    };
-    // W_i of every particle that has a force to share.
-    let total: Vec<f64> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            if f[i] == Vec3::zeros() {
-                return 0.0;
-            }
-            let own = if receives(i) { 1.0 } else { 0.0 };
-            own + shares(i)
-                .filter(|&(j, _)| receives(j))
-                .map(|(_, w)| w)
-                .sum::<f64>()
-        })
-        .collect();
-    (0..n)
-        .into_par_iter()
-        .map(|j| {
-            // Its own share (all of its force when nobody can take any), then its
-            // neighbours' shares.
-            let mut out = if total[j] > 0.0 {
-                if receives(j) {
-                    f[j] / total[j]
-                } else {
-                    Vec3::zeros()
-                }
-            } else {
-                f[j]
-            };
-            if receives(j) {
-                for (i, w) in shares(j) {
-                    if total[i] > 0.0 {
-                        out += f[i] * (w / total[i]);
-                    }
-                }
-            }
-            out
-        })
-        .collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Spreading keeps the total force, gives non-receivers nothing and leaves a lone
-    /// particle's force where it is.
-    #[test]
-    fn spreading_keeps_the_total_force() {
-        let pos: Vec<Vec3> = (0..5).map(|i| Vec3::new(i as f64, 0.0, 0.0)).collect();
-        let pos = [pos, vec![Vec3::new(50.0, 0.0, 0.0)]].concat();
-        let f = [
-            Vec3::new(0.0, 0.0, 1.0),
-            Vec3::zeros(),
-            Vec3::new(2.0, -1.0, 0.5),
-            Vec3::zeros(),
-            Vec3::zeros(),
-            Vec3::new(0.0, 3.0, 0.0),
-        ];
-        let lists: Vec<Vec<u32>> = (0..6)
-            .map(|i| (0..6u32).filter(|&j| j != i as u32).collect())
-            .collect();
-        let receives = |j: usize| j != 3;
-        let out = spread_over_layer(&f, receives, |i| &lists[i], &pos, 2.1);
-        let sum = |v: &[Vec3]| v.iter().sum::<Vec3>();
-        assert!((sum(&out) - sum(&f)).norm() < 1e-12, "{:?}", sum(&out));
-        assert_eq!(out[3], Vec3::zeros());
-        assert_eq!(out[5], f[5]);
-        // Particle 1 sits within 2.1 of both forces and takes a share of each.
-        assert!(out[1].x > 0.0 && out[1].z > 0.0, "{:?}", out[1]);
-        // Particle 0's own share: 1 / (1 + w(1) + w(2)).
-        let w = |r: f64| weight(r, 2.1);
-        let own = f[0] / (1.0 + w(1.0) + w(2.0));
-        let from_2 = f[2] * (w(2.0) / (1.0 + w(1.0) + w(2.0) + w(2.0)));
-        assert!((out[0] - own - from_2).norm() < 1e-12, "{:?}", out[0]);
-    }
 }

@@ -40,7 +40,7 @@ pub fn heaviside(alpha_ratio: f64, dx: f64) -> f64 {
 /// Eqs. (30), (32), (35) and (36): `F = F^an − H F^e` from the potential forces
 /// `[F^s, F^l, F^sl]` [N], the unit wall normal and the Heaviside value `h`. With `project`
 /// (the paper) F^an is F^a's wall-normal part; without it the whole F^a (a reading
-/// `examples/cap_work.rs` tries).
+/// `experiments/cap_work.rs` tries).
 pub fn combine([f_s, f_l, f_sl]: [Vec3; 3], n_wall: &Vec3, h: f64, project: bool) -> Vec3 {
     let f_a = f_s + f_l - f_sl; // eq. (30)
     let f_an = if project {
@@ -82,12 +82,6 @@ pub struct NatsumeForce {
     pub k_cal: f64,
     /// Dx of eq. (38) (0.75).
     pub heaviside_width: f64,
-    /// Average the curvature factor of eq. (37) over the free-surface neighbours.
-    pub smooth_curvature: bool,
-    /// Radius [m] over which eq. (37)'s force is spread onto the liquid neighbours
-    /// ([`ishii_sugii2012::spread_over_layer`]); 0 keeps it on the surface particle (the
-    /// paper).
-    pub spread_radius: f64,
     /// Eq. (37)'s force on the targets along n^in with F_i · n^in (its first line) instead
     /// of along F_i (`[wetting] eq37_direction = "normal"`).
     pub along_normal: bool,
@@ -100,25 +94,19 @@ impl NatsumeForce {
         energies: Energies,
         calibrate: Option<f64>,
         dx: f64,
-        smooth_curvature: bool,
-        spread_radius: f64,
     ) -> Self {
         let l0 = classifier.l0;
         let pc = PotentialConstants::compute(l0, classifier.re_st);
         classifier.alpha0 = pc.alpha0;
         // METHOD §12.4: the lattice-sphere factor, times the relaxed-drop factor
         // (`crate::calibrate`) when calibration is on.
-        let k_cal = calibrate.map_or(1.0, |relaxed| {
-            relaxed * calibration_factor(&classifier, smooth_curvature)
-        });
+        let k_cal = calibrate.map_or(1.0, |relaxed| relaxed * calibration_factor(&classifier));
         Self {
             classifier,
             energies,
             k: k_cal / (l0 * (pc.t_n - pc.t_e)),
             k_cal,
             heaviside_width: dx,
-            smooth_curvature,
-            spread_radius,
             along_normal: false,
         }
     }
@@ -173,7 +161,6 @@ impl NatsumeForce {
             all,
             c,
             (self.classifier.l0, self.classifier.re_st),
-            self.smooth_curvature,
         )
     }
 }
@@ -192,17 +179,7 @@ impl SurfaceForce for NatsumeForce {
             &ctx.cloud,
             &ctx.radii.grad,
         );
-        let (mut f, clamped) = self.surface_forces(&locals, |i| nl.all(i), &ctx.cloud);
-        if self.spread_radius > 0.0 {
-            // Pinned inner particles get the wall's velocity: a share on them would be lost.
-            f = ishii_sugii2012::spread_over_layer(
-                &f,
-                |j| !locals[j].pinned,
-                |i| nl.all(i),
-                ctx.cloud.pos,
-                self.spread_radius,
-            );
-        }
+        let (f, clamped) = self.surface_forces(&locals, |i| nl.all(i), &ctx.cloud);
         for (a, f) in acc.iter_mut().zip(&f) {
             *a += f / ctx.rho;
         }
@@ -219,6 +196,11 @@ impl SurfaceForce for NatsumeForce {
     }
 }
 
+/// `calibration_relaxed` measured by `nureru calibrate` (`crate::calibrate`; 2,000 steps,
+/// mean over steps 500–2,000) at l0 = 0.1 mm, dt = 0.01 ms and the default `[pressure]` and
+/// `[wetting]` keys. It multiplies the lattice-sphere k_cal (docs/method.md §11.6).
+pub const RELAXED_FACTOR: f64 = 1.79;
+
 /// Radius of the reference lattice sphere of METHOD §12.4, in l0.
 pub const REFERENCE_SPHERE_RADIUS: f64 = 10.0;
 
@@ -226,7 +208,7 @@ pub const REFERENCE_SPHERE_RADIUS: f64 = 10.0;
 /// no wall, static), with `p_eff = Σ_surface (F^surf_i · n^in_i) V0 / (4π R²)` and R the
 /// volume-equivalent radius (METHOD §7.6, §12.4). A pure lattice number: it does not depend
 /// on l0 or γ_l, only on the detection parameters.
-pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f64 {
+pub fn calibration_factor(classifier: &Classifier) -> f64 {
     let mut cl = *classifier;
     let l0 = 1.0;
     let scale = 1.0 / classifier.l0;
@@ -248,7 +230,7 @@ pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f6
             }
         }
     }
-    let (f, locals) = static_liquid_forces(&pos, &cl, smooth_curvature);
+    let (f, locals) = static_liquid_forces(&pos, &cl);
     let r_eq = (3.0 * pos.len() as f64 / (4.0 * std::f64::consts::PI)).cbrt();
     let push: f64 = (0..pos.len())
         .filter(|&i| locals[i].class.is_surface())
@@ -261,12 +243,8 @@ pub fn calibration_factor(classifier: &Classifier, smooth_curvature: bool) -> f6
 /// Eq. (37)'s force on a static cloud of liquid points `pos` (no solid, spacing
 /// `classifier.l0`, lists by brute force) with γ_l = 1 and no calibration (k_cal = 1), and
 /// the classification it came from: what [`calibration_factor`] measures on the lattice
-/// sphere, and what `examples/ellipsoid.rs` looks at on spheroids.
-pub fn static_liquid_forces(
-    pos: &[Vec3],
-    classifier: &Classifier,
-    smooth_curvature: bool,
-) -> (Vec<Vec3>, Vec<Local>) {
+/// sphere, and what `experiments/ellipsoid.rs` looks at on spheroids.
+pub fn static_liquid_forces(pos: &[Vec3], classifier: &Classifier) -> (Vec<Vec3>, Vec<Local>) {
     let cl = *classifier;
     let l0 = cl.l0;
     let kind = vec![Kind::Fluid; pos.len()];
@@ -286,8 +264,6 @@ pub fn static_liquid_forces(
         k: 1.0 / (l0 * (pc.t_n - pc.t_e)),
         k_cal: 1.0,
         heaviside_width: 0.75,
-        smooth_curvature,
-        spread_radius: 0.0,
         along_normal: false,
     };
     let (f, _) = model.surface_forces(&locals, |i| &all[i], &c);

@@ -15,7 +15,7 @@
 //! negative below θ_Y (the drop wants to retract), positive above it (spread), zero at the
 //! Young angle. [`CapOnPlate::spreading_work`] measures `Q / (2π a² γ_l)` for a model's force
 //! field; its sign change over θ ([`preferred_angle`]) is the angle the model's forces hold a
-//! drop at, to compare with θ_Y. `examples/cap_work.rs` prints the whole table.
+//! drop at, to compare with θ_Y. `experiments/cap_work.rs` prints the whole table.
 
 use super::classify::{Classifier, Local, brute_force_lists};
 use super::ishii_sugii2012;
@@ -25,7 +25,6 @@ use crate::kernel::LatticeConstants;
 use crate::models::kitazaki_hata1972::{find, gamma_sl, synthetic_dispersive_solid};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
-use crate::scenario::wetting::WettingSpec;
 
 /// Radius of METHOD §10.1's hemisphere at the paper's resolution [l0].
 pub const REFERENCE_RADIUS: f64 = 10.0;
@@ -97,7 +96,7 @@ impl CapOnPlate {
     /// The cap of angle `theta_deg` (the volume of a hemisphere of radius `radius` [l0]) on a
     /// plate reaching 6 l0 beyond its base, classified with the detection parameters of
     /// `spec` (lengths in l0).
-    pub fn new(theta_deg: f64, radius: f64, spec: &WettingSpec) -> Self {
+    pub fn new(theta_deg: f64, radius: f64, spec: &Reading) -> Self {
         let liquid = lattice_cap(theta_deg, radius);
         let base_radius = liquid
             .iter()
@@ -117,7 +116,7 @@ impl CapOnPlate {
                 }
             }
         }
-        let classifier = Classifier::from_spec(spec, 1.0);
+        let classifier = spec.classifier;
         let all = brute_force_lists(&pos, n_fluid, classifier.re_st.max(3.1));
         let near = brute_force_lists(&pos, n_fluid, 2.1);
         let grad = LatticeConstants::compute(1.0, 2.1);
@@ -146,30 +145,27 @@ impl CapOnPlate {
 
     /// Forces [γ_l l0] of the `natsume` model with γ_l = 1 on the synthetic dispersive solid
     /// of Young angle `young_deg` (METHOD §12.6, with water's dispersion share), the
-    /// Heaviside width and curvature switch of `spec`, scaled by the static lattice-sphere
-    /// calibration only (`calibration_relaxed` is a dynamic factor; a common scale does not
-    /// move the preferred angle). Not spread (`force_spread` is ignored).
-    pub fn natsume_forces(&self, spec: &WettingSpec, young_deg: f64) -> Vec<Vec3> {
+    /// Heaviside width of `spec`, scaled by the static lattice-sphere calibration only
+    /// (`calibration_relaxed` is a dynamic factor; a common scale does not move the
+    /// preferred angle).
+    pub fn natsume_forces(&self, spec: &Reading, young_deg: f64) -> Vec<Vec3> {
         let model = NatsumeForce::new(
             self.classifier,
             synthetic_energies(young_deg),
             Some(1.0),
             spec.heaviside_width,
-            spec.smooth_curvature,
-            0.0,
         )
-        .along_normal(spec.eq37_along_normal());
+        .along_normal(spec.along_normal);
         // F^surf [N/m³] times V0 = l0³ = 1.
-        self.eq37_forces(|_, l| model.potential_force(l), spec.smooth_curvature)
+        self.eq37_forces(|_, l| model.potential_force(l))
     }
 
     /// Eq. (37) on the cap with F_i from `potential` (given each liquid particle's index and
-    /// classification; `None` for no force), the curvature factor smoothed or not: how
-    /// `examples/cap_work.rs` tries other readings of eqs. (30)–(36).
+    /// classification; `None` for no force): how `experiments/cap_work.rs` tries other
+    /// readings of eqs. (30)–(36).
     pub fn eq37_forces(
         &self,
         potential: impl Fn(usize, &Local) -> Option<Vec3> + Sync,
-        smooth_curvature: bool,
     ) -> Vec<Vec3> {
         ishii_sugii2012::forces(
             &self.locals,
@@ -178,7 +174,6 @@ impl CapOnPlate {
             |i| &self.all[i],
             &self.cloud(),
             (1.0, self.classifier.re_st),
-            smooth_curvature,
         )
         .0
     }
@@ -225,6 +220,19 @@ pub fn synthetic_energies(young_deg: f64) -> Energies {
     }
 }
 
+/// What the static test reads of a `[wetting]` table: the classifier in l0 units (l0 = 1)
+/// and `natsume`'s Heaviside width and eq. (37) direction (built by
+/// `scenario::wetting::WettingSpec::cap_reading`).
+#[derive(Debug, Clone, Copy)]
+pub struct Reading {
+    /// Detection and classification, lengths in l0.
+    pub classifier: Classifier,
+    /// Dx of eq. (38).
+    pub heaviside_width: f64,
+    /// Eq. (37) on the targets along n^in (its first line).
+    pub along_normal: bool,
+}
+
 /// Which model's forces [`preferred_angles`] evaluates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Model {
@@ -241,7 +249,7 @@ pub fn preferred_angles(
     model: Model,
     youngs: &[f64],
     radius: f64,
-    spec: &WettingSpec,
+    spec: &Reading,
 ) -> Vec<Option<f64>> {
     let caps: Vec<(f64, CapOnPlate)> = cap_angles()
         .into_iter()

@@ -2,7 +2,6 @@
 //! normal push F^surf·n^in (times l0, as a pressure, γ = 1, l0 = 1) of the surface particles
 //! at the poles and at the equator against the analytic mean curvature γκ.
 //! `cargo run --release --example ellipsoid`
-use nureru::models::surface_tension::classify::Classifier;
 use nureru::models::surface_tension::natsume2022::static_liquid_forces;
 use nureru::particles::Vec3;
 use nureru::scenario::wetting::WettingSpec;
@@ -10,8 +9,9 @@ use nureru::scenario::wetting::WettingSpec;
 fn main() {
     let l0 = 1.0;
     // The default `[wetting]` detection parameters (r_e^st = 3.1 l0, η = 0.2, ...).
-    let cl = Classifier::from_spec(&WettingSpec::default(), l0);
-    for smooth in [true, false] {
+    let cl = WettingSpec::default().classifier(l0);
+    {
+        let smooth = true;
         for q in [1.0, 1.1, 1.2, 1.3, 0.8] {
             let a = 10.0 * f64::powf(q, -1.0 / 3.0);
             let c = 10.0 * f64::powf(q, 2.0 / 3.0);
@@ -27,7 +27,7 @@ fn main() {
                     }
                 }
             }
-            let (f, locals) = static_liquid_forces(&pos, &cl, smooth);
+            let (f, locals) = static_liquid_forces(&pos, &cl);
             let (mut pole, mut eq, mut np, mut ne, mut tot, mut nt) = (0.0, 0.0, 0, 0, 0.0, 0);
             let mut sq = 0.0;
             for i in 0..pos.len() {

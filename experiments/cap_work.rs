@@ -5,7 +5,7 @@
 //! angle (where Q turns from negative to positive).
 //!
 //! `cargo run --release --example cap_work -- [natsume|kondo|readings|dry-wet] [key=value ...]` with
-//! keys of the `[wetting]` table that change the force (`heaviside_width`, `smooth_curvature`,
+//! keys of the `[wetting]` table that change the force (`heaviside_width`,
 //! `r_wn`, `re_st`, ...).
 //!
 //! `readings` tries every reading of which neighbours the three potential forces of eqs.
@@ -138,7 +138,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
     let caps: Vec<(f64, CapOnPlate, Vec<DryWet>)> = cap_angles()
         .into_iter()
         .map(|t| {
-            let c = CapOnPlate::new(t, REFERENCE_RADIUS, spec);
+            let c = CapOnPlate::new(t, REFERENCE_RADIUS, &spec.cap_reading());
             // Only the dry-wet scan reads the split (a brute-force pass over the plate).
             let dw = if split {
                 dry_wet_sums(&c, spec.re_st)
@@ -169,18 +169,15 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
                             let q: Vec<(f64, f64)> = caps
                                 .iter()
                                 .map(|(t, c, dw)| {
-                                    let f = c.eq37_forces(
-                                        |i, loc| {
-                                            r.force(
-                                                loc,
-                                                dw.get(i).copied().unwrap_or_default(),
-                                                &e,
-                                                c.alpha0(),
-                                                spec.heaviside_width,
-                                            )
-                                        },
-                                        spec.smooth_curvature,
-                                    );
+                                    let f = c.eq37_forces(|i, loc| {
+                                        r.force(
+                                            loc,
+                                            dw.get(i).copied().unwrap_or_default(),
+                                            &e,
+                                            c.alpha0(),
+                                            spec.heaviside_width,
+                                        )
+                                    });
                                     (*t, c.spreading_work(&f))
                                 })
                                 .collect();
@@ -257,12 +254,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!();
     let mut columns = vec![Vec::new(); youngs.len()];
     for theta in cap_angles() {
-        let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
+        let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec.cap_reading());
         print!("{theta:5.0}");
         for (col, &y) in columns.iter_mut().zip(&youngs) {
             let f = match model.as_str() {
                 "kondo" => cap.kondo_forces(y),
-                _ => cap.natsume_forces(&spec, y),
+                _ => cap.natsume_forces(&spec.cap_reading(), y),
             };
             let q = cap.spreading_work(&f);
             col.push((theta, q));

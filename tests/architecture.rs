@@ -1,0 +1,168 @@
+//! The house stays acyclic: every `crate::` path in `src/` points down the declared layer
+//! order (docs/layout.md), never up or sideways, so no import cycle between modules can form.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Top-level modules of `src/`, bottom layer first. A module may use the modules of lower
+/// layers only. (The command line, `main.rs`, sits above all and uses the crate by name.)
+const LAYERS: &[&[&str]] = &[
+    // Data and leaf utilities: particles, the weight function, reductions, file formats.
+    &["particles", "kernel", "reduce", "test_rng", "io", "cap"],
+    // Neighbour search, discrete operators, surface reconstruction.
+    &["neighbors", "operators", "mesh"],
+    // The pressure solve, free-surface detection; plots of files.
+    &["pressure", "free_surface", "plot"],
+    // Physics models and materials; reports and pictures of runs.
+    &["models", "report", "render"],
+    // The scenario: the description of a run, read and checked.
+    &["scenario"],
+    // What is built from a scenario before stepping.
+    &["geometry", "stability"],
+    &["step"],
+    &["measure"],
+    &["run"],
+    &["calibrate"],
+    &["oscillation", "sweep"],
+];
+
+fn layer_of(module: &str) -> Option<usize> {
+    LAYERS.iter().position(|l| l.contains(&module))
+}
+
+/// The source of a file without its `#[cfg(test)]` tail and its comments.
+fn code(text: &str) -> String {
+    let body = text.split("#[cfg(test)]").next().unwrap_or("");
+    body.lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The identifier at the start of `s`.
+fn ident(s: &str) -> String {
+    s.trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect()
+}
+
+/// The crate modules a file's code names: `crate::x` paths in `use` lines or inline, and
+/// each first name of a group `crate::{x::…, y, …}`.
+fn used_modules(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = code;
+    while let Some(at) = rest.find("crate::") {
+        rest = &rest[at + "crate::".len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            // Split the group at its top-level commas.
+            let (mut depth, mut start) = (0usize, 0usize);
+            for (i, c) in group.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' if depth == 0 => {
+                        out.push(ident(&group[start..i]));
+                        break;
+                    }
+                    '}' => depth -= 1,
+                    ',' if depth == 0 => {
+                        out.push(ident(&group[start..i]));
+                        start = i + 1;
+                    }
+                    _ => {}
+                }
+            }
+        } else {
+            out.push(ident(rest));
+        }
+    }
+    out.retain(|n| !n.is_empty());
+    out
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    for e in std::fs::read_dir(dir).expect("src/ readable").flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn every_import_points_down_the_layer_order() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    files.sort();
+    let mut wrong: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut seen = 0;
+    for f in &files {
+        let rel = f
+            .strip_prefix(&src)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        let name = rel.rsplit('/').next().unwrap();
+        // Unit-test files (`tests.rs`, `*_tests.rs`) are compiled under cfg(test) only.
+        if matches!(rel.as_str(), "lib.rs" | "main.rs")
+            || name == "tests.rs"
+            || name.ends_with("_tests.rs")
+        {
+            continue;
+        }
+        let module = rel.split('/').next().unwrap().trim_end_matches(".rs");
+        let own = layer_of(module)
+            .unwrap_or_else(|| panic!("src/{rel}: module `{module}` is in no layer"));
+        let text = std::fs::read_to_string(f).unwrap();
+        for used in used_modules(&code(&text)) {
+            seen += 1;
+            if used == module {
+                continue;
+            }
+            let layer = layer_of(&used)
+                .unwrap_or_else(|| panic!("src/{rel} uses `{used}`, which is in no layer"));
+            if layer >= own {
+                wrong.entry(format!("src/{rel}")).or_default().push(used);
+            }
+        }
+    }
+    assert!(
+        seen > 100,
+        "only {seen} crate paths found: is the scan broken?"
+    );
+    assert!(
+        wrong.is_empty(),
+        "imports against the layer order (module layer must be lower): {wrong:#?}"
+    );
+}
+
+/// Every top-level module of `src/` has a layer (a new module must be placed).
+#[test]
+fn every_module_has_a_layer() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    for e in std::fs::read_dir(&src).unwrap().flatten() {
+        let name = e
+            .file_name()
+            .to_string_lossy()
+            .trim_end_matches(".rs")
+            .to_string();
+        if name == "lib" || name == "main" {
+            continue;
+        }
+        assert!(layer_of(&name).is_some(), "src/{name} is in no layer");
+    }
+}
+
+/// The scan reads plain paths, groups and inline paths, and skips comments.
+#[test]
+fn the_scan_reads_paths_and_groups() {
+    let text = "use crate::step::Simulation;\nuse crate::{kernel::{Radii, weight}, io};\n\
+                // crate::run is only a comment\nlet x = crate::measure::cap_volume(1.0, 2.0);";
+    assert_eq!(
+        used_modules(&code(text)),
+        ["step", "kernel", "io", "measure"]
+    );
+}
