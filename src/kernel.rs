@@ -1,10 +1,10 @@
-//! Weight function (METHOD eq. 4) and the lattice constants n0, λ (METHOD §4.2, §12.2).
+//! Weight function (eq. 4) and the lattice constants n0, λ (docs/method.md §3).
 //!
 //! Every MPS sum is normalised by constants of a perfect cubic lattice of spacing l0, computed
 //! once per influence radius. They are computed here by summing over the lattice rather than
 //! hard-coded, so a different radius or lattice gives consistent values.
 
-/// Tamai–Koshizuka weight, METHOD eq. (4): `w(r) = (r/re - 1)^2` for `r <= re`, else 0.
+/// Tamai–Koshizuka weight, eq. (4): `w(r) = (r/re - 1)^2` for `r <= re`, else 0.
 ///
 /// Finite at `r = 0` (`w(0) = 1`), unlike the original MPS weight `re/r - 1`.
 ///
@@ -26,9 +26,9 @@ pub fn weight(r: f64, re: f64) -> f64 {
 pub struct LatticeConstants {
     /// Influence radius in metres.
     pub re: f64,
-    /// Reference number density n0 = Σ_j w(r_ij), eq. (L1) on the lattice.
+    /// Reference number density n0 = Σ_j w(r_ij) on the lattice (docs/method.md §3).
     pub n0: f64,
-    /// Laplacian constant λ = Σ w r² / Σ w, eq. (L4), in m².
+    /// Laplacian constant λ = Σ w r² / Σ w (docs/method.md §3), in m².
     pub lambda: f64,
     /// Number of lattice neighbours inside the radius.
     pub neighbours: usize,
@@ -64,7 +64,7 @@ impl LatticeConstants {
     }
 }
 
-/// The three radii of the method (METHOD §2) with their lattice constants.
+/// The three radii of the method (docs/method.md §3) with their lattice constants.
 #[derive(Debug, Clone, Copy)]
 pub struct Radii {
     /// Particle spacing l0 [m].
@@ -73,7 +73,7 @@ pub struct Radii {
     pub grad: LatticeConstants,
     /// Laplacian (viscosity, PPE) radius (3.1 l0), with constants.
     pub lap: LatticeConstants,
-    /// Number-density radius (2.1 l0, METHOD A29), with constants.
+    /// Number-density radius (2.1 l0, a reading: docs/method.md §3), with constants.
     pub nd: LatticeConstants,
 }
 

@@ -1,8 +1,8 @@
 //! nureru (濡れる, "to get wet"): MPS simulation of liquid droplets on solid surfaces.
 //!
-//! Layers follow DESIGN.md: scenario → geometry → particles → neighbors → kernel →
+//! Layers (see docs/layout.md): scenario → geometry → particles → neighbors → kernel →
 //! operators → pressure → models → step → measure → io → run (CLI in `main.rs`).
-//! Equation numbers refer to METHOD.md.
+//! Equation numbers are the paper's; docs/method.md gives each as implemented, by section.
 #![warn(missing_docs)]
 
 pub mod calibrate;

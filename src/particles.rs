@@ -1,4 +1,4 @@
-//! Struct-of-arrays particle store (METHOD §2, §4.6).
+//! Struct-of-arrays particle store (docs/method.md §2).
 //!
 //! Fluid particles occupy indices `0..n_fluid`, solid particles (wall, dummy) the rest. Solids
 //! are static in this version; fluid particles are re-sorted by cell for memory locality and
@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 /// 3-vector of f64 used everywhere in the physics.
 pub type Vec3 = Vector3<f64>;
 
-/// Particle kind (METHOD §2 "Particle types"). All per-kind behaviour is decided here.
+/// Particle kind (docs/method.md §2, the table of kinds). All per-kind behaviour is decided here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Kind {
     /// Liquid particle: moves, has a PPE row.
@@ -21,7 +21,7 @@ pub enum Kind {
 }
 
 impl Kind {
-    /// Carries a pressure (PPE row, pressure-gradient and viscous neighbour), METHOD §4.6.
+    /// Carries a pressure (PPE row, pressure-gradient and viscous neighbour), docs/method.md §2.
     #[inline]
     pub fn carries_pressure(self) -> bool {
         matches!(self, Kind::Fluid | Kind::Wall)

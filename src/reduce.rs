@@ -1,5 +1,5 @@
 //! Deterministic parallel reductions: fixed-size chunks summed in order, so results are
-//! bit-identical for any number of threads (DESIGN.md conventions).
+//! bit-identical for any number of threads (the PPE solves rely on it: docs/method.md §6, §9).
 
 use rayon::prelude::*;
 
