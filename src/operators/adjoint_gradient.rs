@@ -1,8 +1,8 @@
-//! The pressure gradient that is the negative adjoint of the divergence (L3): the pair sum
-//! `(P_i + P_j)` in place of the difference `(P_j − P_i)` of (L2) / (I2). Not in METHOD;
-//! a switch (`pressure.gradient_form = "sum"`), off by default.
+//! The pressure gradient that is the negative adjoint of the divergence (docs/method.md §3):
+//! the pair sum `(P_i + P_j)` in place of the difference `(P_j − P_i)`. Not in the paper;
+//! a switch (`pressure.gradient_form = "sum"`), off by default (docs/method.md §8).
 //!
-//! With `e_ij = r_ij w(r_ij) / r_ij²` (antisymmetric, `e_ji = −e_ij`), the divergence (L3)
+//! With `e_ij = r_ij w(r_ij) / r_ij²` (antisymmetric, `e_ji = −e_ij`), the divergence
 //! is `D_i(u) = (d/n0) Σ_j (u_j − u_i)·e_ij`. Summed against any pressure field, pair by pair,
 //!
 //! ```text
@@ -12,7 +12,7 @@
 //!
 //! so the correction `u − (dt/ρ) G(P)` does work `dt V Σ_i P_i D_i(u*)` (V = l0³) to first
 //! order in dt: negative where a positive pressure meets compression, as a projection's
-//! work should be. The plain difference form (L2) equals this one minus `2 P_i Σ_j e_ij`, a
+//! work should be. The plain difference form equals this one minus `2 P_i Σ_j e_ij`, a
 //! force that draws particle i towards its denser side with the strength of its own
 //! pressure. That term is the adjoint of nothing the PPE sees; without it the free drop's
 //! spurious currents fall tenfold (docs/known-problems.md).
@@ -26,7 +26,7 @@
 //! The neighbours are those of the divergence: liquid and every wall particle, whether or
 //! not it has a pressure row (a wall without one has `P_j = 0` and still pushes with
 //! `P_i`), so that the identity above holds term by term. No M⁻¹: the corrected gradient
-//! (L6) is not the adjoint of (L3).
+//! is not the adjoint of the divergence.
 
 use super::monaghan2000::Repulsion;
 use super::{Cloud, gradient_pair_sum};
@@ -34,7 +34,7 @@ use crate::kernel::LatticeConstants;
 use crate::particles::Vec3;
 
 /// `(d/n0) Σ_j [(P_i + P_j) + R_ij f_ij^n] r_ij / r_ij² w(r_ij)`: the negative adjoint of
-/// (L3), with the Monaghan repulsion of (I2) kept as it is there.
+/// the divergence, with the Monaghan repulsion of the difference form kept as it is there.
 pub fn pressure_gradient(
     i: usize,
     nbrs: &[u32],
@@ -55,7 +55,7 @@ mod tests {
 
     /// `Σ_i u_i·G_i(P) = −Σ_i P_i D_i(u)` to round-off on a disordered cloud with walls at
     /// rest, for random pressures (zero on some particles, as on Dirichlet rows); the
-    /// difference form (I2) breaks it at order one.
+    /// difference form (docs/method.md §8) breaks it at order one.
     #[test]
     fn the_sum_form_is_the_negative_adjoint_of_the_divergence() {
         let l0 = 1.0;

@@ -1,5 +1,6 @@
-//! Pairwise collision model of standard MPS (Koshizuka et al.; the step order of the public
-//! MPS-Basic code that METHOD.md §14 cites: predictor, collision, number density, PPE).
+//! Pairwise collision model of standard MPS (Koshizuka et al.), docs/method.md §10. Its place in
+//! the step (docs/method.md §4) is that of the public MPS-Basic code: predictor, collision,
+//! number density, PPE.
 //!
 //! Not part of the paper. Free-surface particles carry P = 0 and feel no pressure force from
 //! each other, so two of them can drift onto each other until `r_ij/r_ij²` of the gradient

@@ -1,11 +1,11 @@
-//! Standard MPS operators of Koshizuka & Oka (1996): number density (L1), divergence (L3),
-//! Laplacian (L4) and the viscous term (L8).
+//! Standard MPS operators of Koshizuka & Oka (1996): number density, divergence, Laplacian
+//! (docs/method.md §3) and the viscous term (docs/method.md §5).
 
 use super::{Among, Cloud, for_each_pair};
 use crate::kernel::{LatticeConstants, weight};
 use crate::particles::Vec3;
 
-/// Number density, eq. (L1): `n_i = Σ_{j≠i} w(r_ij)` over all neighbours.
+/// Number density (docs/method.md §3): `n_i = Σ_{j≠i} w(r_ij)` over all neighbours.
 pub fn number_density(i: usize, nbrs: &[u32], pos: &[Vec3], lc: &LatticeConstants) -> f64 {
     let (p, re) = (pos[i], lc.re);
     nbrs.iter()
@@ -13,8 +13,8 @@ pub fn number_density(i: usize, nbrs: &[u32], pos: &[Vec3], lc: &LatticeConstant
         .sum()
 }
 
-/// Divergence, eq. (L3): `(d/n0) Σ (u_j − u_i)·r_ij / r_ij² · w(r_ij)` over liquid and wall
-/// neighbours (walls carry their prescribed velocity).
+/// Divergence (docs/method.md §3): `(d/n0) Σ (u_j − u_i)·r_ij / r_ij² · w(r_ij)` over liquid
+/// and wall neighbours (walls carry their prescribed velocity).
 pub fn divergence(i: usize, nbrs: &[u32], c: &Cloud, vel: &[Vec3], lc: &LatticeConstants) -> f64 {
     let mut s = 0.0;
     for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, r, d, w| {
@@ -23,8 +23,8 @@ pub fn divergence(i: usize, nbrs: &[u32], c: &Cloud, vel: &[Vec3], lc: &LatticeC
     3.0 * s / lc.n0
 }
 
-/// Laplacian of a vector field, eq. (L4) with coefficient `2d/(λ n0)`, over liquid and wall
-/// neighbours. Times ν it is the viscous acceleration of eq. (L8).
+/// Laplacian of a vector field (docs/method.md §3), coefficient `2d/(λ n0)`, over liquid and
+/// wall neighbours. Times ν it is the viscous acceleration (docs/method.md §5).
 pub fn laplacian_vec(i: usize, nbrs: &[u32], c: &Cloud, f: &[Vec3], lc: &LatticeConstants) -> Vec3 {
     let mut s = Vec3::zeros();
     for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, _, _, w| {
@@ -33,7 +33,7 @@ pub fn laplacian_vec(i: usize, nbrs: &[u32], c: &Cloud, f: &[Vec3], lc: &Lattice
     s * (6.0 / (lc.lambda * lc.n0))
 }
 
-/// Laplacian of a scalar field, eq. (L4), over liquid and wall neighbours.
+/// Laplacian of a scalar field (docs/method.md §3), over liquid and wall neighbours.
 pub fn laplacian(i: usize, nbrs: &[u32], c: &Cloud, f: &[f64], lc: &LatticeConstants) -> f64 {
     let mut s = 0.0;
     for_each_pair(i, nbrs, c, Among::PressureCarrying, lc.re, |j, _, _, w| {

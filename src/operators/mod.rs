@@ -1,4 +1,4 @@
-//! MPS particle operators (METHOD §4.2–§4.3, §7.1.2).
+//! MPS particle operators (docs/method.md §3, §7, §8, §11.3).
 //!
 //! All operators take the neighbour indices of one particle and read positions, velocities,
 //! pressures and kinds from slices; they are pure and run in parallel over particles.
@@ -72,7 +72,8 @@ pub fn for_each_pair(
 }
 
 /// `(d/n0) Σ_j g(j, |r_ij|) r_ij / r_ij² w(r_ij)` over liquid and wall neighbours: the pair
-/// sum of the gradients (L2), (L6), (I2) and of the sum form of [`adjoint_gradient`].
+/// sum of the gradients of docs/method.md §8 (plain, corrected, with repulsion) and of the sum
+/// form of [`adjoint_gradient`].
 pub fn gradient_pair_sum(
     i: usize,
     nbrs: &[u32],
@@ -87,7 +88,7 @@ pub fn gradient_pair_sum(
     s * (3.0 / lc.n0)
 }
 
-/// Moment (corrective) matrix, eqs. (24) / (L5):
+/// Moment (corrective) matrix, eq. (24) and Iribe–Nakaza's M_i (docs/method.md §7, §8):
 /// `M_i = (d/n0) Σ (r_ij ⊗ r_ij) / r_ij² · w(r_ij)`.
 pub fn moment_matrix(
     i: usize,
@@ -112,9 +113,9 @@ pub fn moment_matrix(
 }
 
 /// Smallest eigenvalue of a symmetric 3×3 matrix, in closed form (the trigonometric solution
-/// of the characteristic cubic; METHOD §7.1.2 allows any eigen-solver in place of the Jacobi
-/// sweeps). About ten times cheaper than an iterative solver; agrees with nalgebra's
-/// symmetric eigen-solver to round-off (unit test).
+/// of the characteristic cubic, in place of the paper's Jacobi sweeps: a departure,
+/// docs/method.md §11.3). About ten times cheaper than an iterative solver; agrees with
+/// nalgebra's symmetric eigen-solver to round-off (unit test).
 pub fn min_eigenvalue(m: &Matrix3<f64>) -> f64 {
     let off = m[(0, 1)].powi(2) + m[(0, 2)].powi(2) + m[(1, 2)].powi(2);
     let q = (m[(0, 0)] + m[(1, 1)] + m[(2, 2)]) / 3.0;

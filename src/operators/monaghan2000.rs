@@ -1,4 +1,4 @@
-//! Monaghan (2000) artificial repulsion in its MPS form, METHOD (I2) / A22.
+//! Monaghan (2000) artificial repulsion in its MPS form, docs/method.md §8.
 //!
 //! The pair term `R_ij f_ij^n` is added inside the pressure difference of the gradient, so a
 //! positive value always pushes i away from j.
@@ -21,7 +21,7 @@ pub struct Repulsion {
 }
 
 impl Repulsion {
-    /// `R_ij f_ij^n` [Pa] of (I2) for pressures `pi`, `pj` at distance `r`.
+    /// `R_ij f_ij^n` [Pa] of the pressure gradient for pressures `pi`, `pj` at distance `r`.
     #[inline]
     pub fn term(&self, pi: f64, pj: f64, r: f64) -> f64 {
         let rij = if pi < 0.0 || pj < 0.0 {
