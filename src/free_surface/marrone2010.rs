@@ -1,5 +1,5 @@
-//! Marrone et al. (2010) geometric ("umbrella") free-surface test, METHOD §7.1.3, in its 3-D
-//! form (L11') with the MPS normal of eqs. (25)–(27).
+//! Marrone et al. (2010) geometric ("umbrella") free-surface test in its 3-D form, with the MPS
+//! normal of eqs. (25)–(27) (docs/method.md §7; the wetting classes use it too, §11.3).
 
 use crate::kernel::{LatticeConstants, weight};
 use crate::operators::{Among, Cloud, moment_matrix};
@@ -8,7 +8,7 @@ use nalgebra::Matrix3;
 
 /// Below this determinant M_i counts as singular (isolated particle → free surface).
 const SINGULAR_DET: f64 = 1e-12;
-/// Below this |ν_i| the neighbourhood is symmetric: interior (METHOD §7.1.2).
+/// Below this |ν_i| the neighbourhood is symmetric: interior (docs/method.md §7).
 const SYMMETRIC_NU: f64 = 1e-8;
 
 /// Result of the normal computation (25)–(27).
@@ -59,9 +59,9 @@ pub fn normal_with_moments(
     }
 }
 
-/// Umbrella test (L11'): with `T = r_i + h n_i`, particle i is on the free surface iff no
+/// Umbrella test: with `T = r_i + h n_i`, particle i is on the free surface iff no
 /// neighbour of the set `scan` lies in the scan region (the cone of half-angle π/4 about n_i
-/// near i, the ball of radius h about T farther out). `h` in metres (METHOD A19: 1.05 l0).
+/// near i, the ball of radius h about T farther out). `h` in metres (1.05 l0, docs/method.md §7).
 pub fn umbrella_is_empty(i: usize, n: &Vec3, nbrs: &[u32], c: &Cloud, h: f64, scan: Among) -> bool {
     let t = c.pos[i] + n * h;
     let near = std::f64::consts::SQRT_2 * h;

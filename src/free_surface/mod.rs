@@ -1,4 +1,4 @@
-//! Free-surface particles of the PPE (Dirichlet P = 0), METHOD §4.5 (I3):
+//! Free-surface particles of the PPE (Dirichlet P = 0), docs/method.md §7:
 //! `n*_i < β n0  AND  MarroneSurface(i)`, both evaluated at the predicted positions r*.
 //!
 //! Interpretation: a particle with n* below `beta_low · n0` (0.8; a flat surface has 0.74, the
@@ -6,7 +6,7 @@
 //! of a scattered particle is rarely empty; left as a PPE row with only Dirichlet
 //! neighbours it took 37 kPa from a converging jet and diverged the dam break.
 //!
-//! Deviation from METHOD A18: the normal is computed from all particles, but the umbrella
+//! Departure (docs/method.md §7): the normal is computed from all particles, but the umbrella
 //! scan looks for *liquid* particles only. With solids in the scan, a liquid particle at the
 //! contact line of a dry wall that rises above the liquid (tank walls, the dam-break front)
 //! sees the dry wall in its umbrella, is not made Dirichlet, gets a strongly negative
@@ -23,7 +23,7 @@ use crate::operators::{Among, Cloud};
 pub struct DirichletTest {
     /// β (0.97).
     pub beta: f64,
-    /// Apply Marrone's test as the auxiliary condition (I3); false = number density only.
+    /// Apply Marrone's test as the auxiliary condition; false = number density only.
     pub marrone: bool,
     /// Below `beta_low · n0` the particle is Dirichlet without the geometric test.
     pub beta_low: f64,
