@@ -1,4 +1,4 @@
-//! Pressure Poisson equation: Tanaka–Masunaga assembly (METHOD §4.4) into CSR and a
+//! Pressure Poisson equation: Tanaka–Masunaga assembly (docs/method.md §6) into CSR and a
 //! preconditioned conjugate-gradient solve with warm start.
 
 #[cfg(feature = "amg")]

@@ -1,4 +1,4 @@
-//! Jacobi-preconditioned conjugate gradients for the SPD pressure system (METHOD §4.4),
+//! Jacobi-preconditioned conjugate gradients for the SPD pressure system (docs/method.md §6),
 //! warm-started from the previous pressure; deterministic for any thread count.
 //!
 //! Each iteration makes two parallel passes: the product `q = A p` fused with `p·q`, and one

@@ -1,4 +1,4 @@
-//! Tanaka–Masunaga (2010) PPE with quasi-compressibility, METHOD eq. (L7):
+//! Tanaka–Masunaga (2010) PPE with quasi-compressibility, docs/method.md §6:
 //!
 //! `<lap P>_i − (ρα/dt²) P_i = (ρ/dt) <div u*>_i + γ_TM (ρ/dt²) (n0 − n_i^k)/n0`
 //!
@@ -9,7 +9,7 @@
 //!
 //! Dirichlet particles (P = 0) are eliminated: no row, no column, but their weight stays on
 //! the diagonal of their neighbours' rows, so the matrix is symmetric positive definite
-//! (METHOD §4.4). Rows are divided by the Laplacian coefficient 2d/(λn0) for scaling.
+//! (docs/method.md §6). Rows are divided by the Laplacian coefficient 2d/(λn0) for scaling.
 
 use super::csr::Csr;
 use crate::kernel::{LatticeConstants, weight};
