@@ -1,4 +1,4 @@
-//! Time-step limits checked before a run (METHOD §12.3, §9.1 step 8).
+//! Time-step limits checked before a run (docs/method.md §15).
 
 use crate::scenario::Scenario;
 use serde::Serialize;

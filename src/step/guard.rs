@@ -1,6 +1,6 @@
-//! Step 8 of METHOD §9.1, the run's safeguards: a diverged step is detected (NaN, or a
-//! particle faster than the blow-up limit) so that the caller can restore the last good
-//! state, and fluid particles that left the domain are removed.
+//! Step 8 of docs/method.md §4 (and §15), the run's safeguards: a diverged step is detected
+//! (NaN, or a particle faster than the blow-up limit) so that the caller can restore the last
+//! good state, and fluid particles that left the domain are removed.
 
 use super::{SimError, Simulation};
 use crate::models::SurfaceReport;

@@ -1,5 +1,5 @@
-//! Step 1 of METHOD §9.1: the neighbour lists, filtered every step from Verlet candidates
-//! that a cell search renews when a fluid particle has moved more than half the skin.
+//! Step 1 of docs/method.md §4: the neighbour lists (§3), filtered every step from Verlet
+//! candidates that a cell search renews when a fluid particle has moved more than half the skin.
 //!
 //! A wall particle's solid neighbours never change: they are listed once, the first time
 //! the wall comes within reach of the liquid, and only its liquid neighbours go through the

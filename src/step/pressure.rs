@@ -1,7 +1,7 @@
-//! Steps 4–6 of METHOD §9.1 with the Laplacian pressure equation (the default core): the
-//! Dirichlet flags at r*, the PPE rows (L4, I4), their solve and the pressure correction
-//! (I2). The consistent projection (`pressure.gradient_form = "consistent"`) replaces
-//! steps 5–6 in `consistent.rs`.
+//! Steps 4–6 of docs/method.md §4 with the Laplacian pressure equation (the default core): the
+//! Dirichlet flags at r* (§7), the Tanaka–Masunaga PPE rows and their solve (§6), and the
+//! pressure correction (§8). The consistent projection of §9
+//! (`pressure.gradient_form = "consistent"`) replaces steps 5–6 in `consistent.rs`.
 
 use super::{Simulation, is_held};
 use crate::free_surface::DirichletTest;
@@ -13,7 +13,7 @@ use crate::pressure::tanaka_masunaga2010::{self as tm, NO_ROW, Row, Source};
 use rayon::prelude::*;
 
 impl Simulation {
-    /// Step 4: Dirichlet flags (I3) of every listed particle at r*.
+    /// Step 4: Dirichlet flags (docs/method.md §7) of every listed particle at r*.
     pub(super) fn dirichlet_flags(&self, n_star: &[f64]) -> Vec<bool> {
         let pp = &self.scenario.pressure;
         let test = DirichletTest {
@@ -136,8 +136,8 @@ impl Simulation {
         }
     }
 
-    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (I2), `r^{k+1} = r* + dt (u^{k+1} − u*)`;
-    /// returns the kinetic energy the correction added [J].
+    /// Step 6: `u^{k+1} = u* − (dt/ρ) <grad P>` (docs/method.md §8),
+    /// `r^{k+1} = r* + dt (u^{k+1} − u*)`; returns the kinetic energy the correction added [J].
     pub(super) fn correct(&mut self, dt: f64) -> f64 {
         let nf = self.particles.n_fluid();
         let pp = &self.scenario.pressure;
