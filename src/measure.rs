@@ -23,8 +23,8 @@ pub fn extent_along(pos: &[crate::particles::Vec3], dir: &crate::particles::Vec3
     if pos.is_empty() { 0.0 } else { hi - lo }
 }
 
-/// Contact angle by the θ/2 method, METHOD eq. (46) with l the contact *diameter* (A23):
-/// `θ = 2 atan(2h / l)`, following the protocol of METHOD §10.1:
+/// Contact angle by the θ/2 method, eq. (46) with l the contact *diameter*:
+/// `θ = 2 atan(2h / l)`, following the protocol of docs/method.md §13:
 /// h = highest liquid centre − top wall-layer centre; l = 2a, a = mean over 36 azimuth bins
 /// of the outermost first-layer liquid particle's distance from the drop's vertical centroid
 /// axis, + l0/2. Returns degrees, `None` without liquid. Assumes a horizontal plate (+z up).
@@ -96,8 +96,8 @@ pub fn main_body(pos: &[Vec3], link: f64) -> Vec<usize> {
     best
 }
 
-/// Contact radius a [m] of the θ/2 protocol (METHOD §10.1): mean over 36 azimuth bins of the
-/// outermost first-layer particle's distance from the vertical centroid axis, + l0/2.
+/// Contact radius a [m] of the θ/2 protocol (docs/method.md §13): mean over 36 azimuth bins of
+/// the outermost first-layer particle's distance from the vertical centroid axis, + l0/2.
 ///
 /// The first layer is every particle below half a spacing above the layer's nominal height,
 /// l0 above the top wall layer's centres (`wall_top_z`), or above the lowest particle if the
@@ -180,8 +180,8 @@ pub fn fit_sphere(pts: &[Vec3]) -> Option<(Vec3, f64)> {
 }
 
 /// Contact angle from a sphere fitted to the drop's free-surface particles above the
-/// contact-line region (z > plane + 1.5 l0), METHOD §10.1 protocol for the plane: the wall
-/// surface is `wall_top_z + l0/2`; the particle centres lie l0/2 inside the liquid surface,
+/// contact-line region (z > plane + 1.5 l0), docs/method.md §13. The plane is the wall
+/// surface, `wall_top_z + l0/2`; the particle centres lie l0/2 inside the liquid surface,
 /// so l0/2 is added to the fitted radius. `cos θ = −(z_c − z_plane)/R`.
 pub fn contact_angle_fit_deg(surface: &[Vec3], wall_top_z: f64, l0: f64) -> Option<f64> {
     let plane = wall_top_z + 0.5 * l0;
@@ -199,7 +199,7 @@ pub fn contact_angle_fit_deg(surface: &[Vec3], wall_top_z: f64, l0: f64) -> Opti
 /// measurable), and the geometry they come from.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ContactAngles {
-    /// θ/2 method, eq. (46) with l the contact diameter (A23).
+    /// θ/2 method, eq. (46) with l the contact diameter (docs/method.md §13).
     pub half: Option<f64>,
     /// Spherical-cap fit to the surface particles.
     pub fit: Option<f64>,

@@ -3,12 +3,13 @@
 //!
 //! A drop released at rest can only move on the free energy it loses: going from its
 //! initial cap to the cap of its equilibrium angle (the minimum of the surface free energy
-//! at fixed volume, Young's eq. (5) of METHOD §5.1), plus the fall of its centre of mass to
-//! the wall at most. Viscosity only removes energy, so in any physical model the kinetic
+//! at fixed volume, Young's eq. (5), docs/method.md §12), plus the fall of its centre of mass
+//! to the wall at most. Viscosity only removes energy, so in any physical model the kinetic
 //! energy stays below that bound at all times. A run whose kinetic energy exceeds it has
-//! forces that do work no surface energy pays for: spurious currents (METHOD §12.3), or a
-//! contact-line force that is too strong. The work of the surface force is kept per class
-//! (wetting targets, METHOD §7.2, and every other particle) to show where it goes in.
+//! forces that do work no surface energy pays for: spurious currents
+//! (docs/known-problems.md), or a contact-line force that is too strong. The work of the
+//! surface force is kept per class (wetting targets, docs/method.md §11.3, and every other
+//! particle) to show where it goes in. The budget as computed: docs/method.md §14.
 
 use crate::measure::cap_volume;
 use serde::Serialize;

@@ -1,8 +1,8 @@
 //! Equilibrium detection of a settling drop and the window means reported at the end.
 //!
-//! Particle drops never come fully to rest (spurious surface currents, METHOD §12.3), so
-//! "settled" is judged on window means: over two consecutive windows of `[measure]
-//! equilibrium_window` seconds, the mean θ/2 angle changes by at most
+//! Particle drops never come fully to rest (spurious surface currents,
+//! docs/known-problems.md), so "settled" is judged on window means: over two consecutive
+//! windows of `[measure] equilibrium_window` seconds, the mean θ/2 angle changes by at most
 //! `equilibrium_angle_tol` degrees and the mean kinetic energy by at most
 //! `equilibrium_energy_tol` (relative), after `equilibrium_min_time`.
 

@@ -446,7 +446,7 @@ fn energy_budget(sim: &Simulation, wall_top: Option<f64>) -> Option<energy::Ener
     let (nf, l0) = (sim.particles.n_fluid(), sim.radii.l0);
     let v = nf as f64 * l0.powi(3);
     let z_cm = sim.particles.pos[..nf].iter().map(|p| p.z).sum::<f64>() / nf as f64;
-    // The wall surface is half a spacing above the top wall layer's centres (METHOD §10.1).
+    // The wall surface is half a spacing above the top wall layer's centres (docs/method.md §13).
     let height = z_cm - (wall_top? + 0.5 * l0);
     energy::EnergyBudget::new(
         w.gamma_l,
@@ -474,7 +474,7 @@ fn wall_top_z(sim: &Simulation) -> Option<f64> {
 
 /// The drop's contact angles now; surface particles from the wetting classification, else
 /// the PPE free surface. The final averages are over the last `[measure]
-/// equilibrium_window` (METHOD §10.1: average over the end of the run).
+/// equilibrium_window` (docs/method.md §13: average over the end of the run).
 fn drop_angles(sim: &Simulation, wall_top: Option<f64>) -> measure::ContactAngles {
     let Some(z) = wall_top else {
         return measure::ContactAngles::default();

@@ -1,4 +1,4 @@
-//! `summary.json` and `series.csv` (the output contract of DESIGN.md).
+//! `summary.json` and `series.csv` (the output contract, README.md "Output contract").
 
 use serde::Serialize;
 use std::collections::BTreeMap;
