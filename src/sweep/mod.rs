@@ -1,8 +1,8 @@
-//! `nureru sweep`: the paper's Fig. 7 in one command (METHOD §10.1, §12.6). For each Young
-//! angle θ it builds the purely dispersive synthetic solid of METHOD §12.6, runs the 4.1 drop
-//! with each wetting model to equilibrium, and writes `sweep.csv`, `sweep.md` and `sweep.png`
-//! (measured against theoretical angle, both models, the y = x line). Each case also gets the
-//! angle its model's forces hold a static lattice cap at
+//! `nureru sweep`: the paper's Fig. 7 in one command (docs/method.md §12, §13). For each Young
+//! angle θ it builds the purely dispersive synthetic solid of docs/method.md §12, runs the 4.1
+//! drop with each wetting model to equilibrium, and writes `sweep.csv`, `sweep.md` and
+//! `sweep.png` (measured against theoretical angle, both models, the y = x line). Each case
+//! also gets the angle its model's forces hold a static lattice cap at
 //! ([`crate::models::surface_tension::virtual_work`]), so that the table separates what the
 //! force model asks for from what the dynamics make of it.
 
@@ -154,7 +154,7 @@ pub struct Case {
 }
 
 impl Case {
-    /// (θ_half − θ_Y) / θ_Y (METHOD §10.1).
+    /// (θ_half − θ_Y) / θ_Y (docs/method.md §13).
     pub fn rel_error_half(&self) -> f64 {
         (self.half - self.young) / self.young
     }
