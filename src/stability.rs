@@ -1,4 +1,7 @@
-//! Time-step limits checked before a run (METHOD §12.3, §9.1 step 8).
+//! Time-step limits checked before a run (METHOD §12.3, §9.1 step 8). They need only the
+//! scenario's parameters (the fluid's height comes from the shapes' analytic extents,
+//! [`crate::geometry::fluid_extent_along`]), so an unstable dt is refused before the
+//! geometry is built.
 
 use crate::scenario::Scenario;
 use serde::Serialize;

@@ -1,5 +1,7 @@
 //! Huge sizes are refused before anything is allocated or built (issue 28, defect 2): each
-//! case exits 2 within a second with a message naming the key or flag and the estimate.
+//! case exits 2 within a second with a message naming the key or flag and the estimate. The
+//! stability limits are computed from the scenario alone (defect 2b), so an unstable dt is
+//! refused before a big geometry is built.
 
 mod common;
 
@@ -118,5 +120,49 @@ fn max_particles_sets_the_particle_limit() {
         ],
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_analytic_fluid_height_bounds_the_built_one_within_two_spacings() {
+    for (name, _) in nureru::scenario::builtin::SCENARIOS {
+        let sc = nureru::scenario::builtin::load(name, &[]).unwrap();
+        let l0 = sc.numerics.l0;
+        let dir = nureru::particles::Vec3::new(0.0, 0.0, -1.0);
+        let analytic = nureru::geometry::fluid_extent_along(&sc, &dir);
+        let built = nureru::geometry::build(&sc).unwrap();
+        let centres = nureru::measure::extent_along(&built.fluid, &dir);
+        assert!(
+            centres <= analytic + 1e-9 * l0 && analytic <= centres + 2.0 * l0 + 1e-9 * l0,
+            "{name}: analytic {analytic:e} m, built centres {centres:e} m"
+        );
+    }
+}
+
+#[test]
+fn an_unstable_dt_is_refused_before_a_huge_geometry_is_built() {
+    let dir = scratch("stability-early");
+    // A 2000 x 2000 plate of 4 layers: 1.6e7 particles, allowed by --max-particles, that
+    // take tens of seconds and about 2 GB to build; dt = 0.5 ms is above the Courant limit.
+    let text = BASE.replace("count = [10, 10]", "count = [2000, 2000]");
+    let sc = dir.join("big.toml");
+    std::fs::write(&sc, text).unwrap();
+    let out = dir.join("out");
+    let r = nureru(
+        &dir,
+        &[
+            "run",
+            sc.to_str().unwrap(),
+            "--max-particles",
+            "20000000",
+            "--set",
+            "numerics.dt=5e-4",
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ],
+    );
+    assert_refused(r, &["numerics.dt = 5e-4 s", "Courant limit"], 1.0);
+    assert!(!out.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

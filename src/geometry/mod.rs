@@ -112,6 +112,70 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
     })
 }
 
+/// The interval `[lo, hi]` of `x · dir` over a shape's points, from its analytic bounds (the
+/// exact support of a sphere or ellipsoid, the bounding box of a box, hemisphere or cap);
+/// None for solids and a cap without size.
+fn support_along(g: &Geometry, dir: &Vec3) -> Option<(f64, f64)> {
+    let boxed = |lo: Vec3, hi: Vec3| {
+        let (c, h) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
+        let r = h.x.abs() * dir.x.abs() + h.y.abs() * dir.y.abs() + h.z.abs() * dir.z.abs();
+        (c.dot(dir) - r, c.dot(dir) + r)
+    };
+    Some(match g {
+        Geometry::Box { min, max } => boxed(v3(min), v3(max)),
+        Geometry::Sphere { center, radius } => {
+            let c = v3(center).dot(dir);
+            (c - radius, c + radius)
+        }
+        Geometry::Ellipsoid { center, semi_axes } => {
+            let r = v3(semi_axes).component_mul(dir).norm();
+            let c = v3(center).dot(dir);
+            (c - r, c + r)
+        }
+        Geometry::Hemisphere { center, radius } => {
+            let c = v3(center);
+            let r = Vec3::new(*radius, *radius, 0.0);
+            boxed(c - r, c + r + Vec3::new(0.0, 0.0, *radius))
+        }
+        Geometry::Cap {
+            base_center,
+            contact_angle_deg,
+            radius,
+            volume,
+        } => {
+            let (b, th) = (v3(base_center), contact_angle_deg.to_radians());
+            let r = match (radius, volume) {
+                (Some(r), _) => *r,
+                (None, Some(v)) => cap_radius(*v, th),
+                (None, None) => return None,
+            };
+            // The base circle's radius below 90°, the sphere's above.
+            let a = if th < std::f64::consts::FRAC_PI_2 {
+                r * th.sin()
+            } else {
+                r
+            };
+            let top = r * (1.0 - th.cos());
+            boxed(b - Vec3::new(a, a, 0.0), b + Vec3::new(a, a, top))
+        }
+        Geometry::Plate { .. } | Geometry::Tank { .. } => return None,
+    })
+}
+
+/// The extent of the scenario's fluid along the unit vector `dir` from the shapes'
+/// analytic bounds, before anything is built: at least the extent of the fluid particles'
+/// centres (each lies inside its shape). 0 without a fluid shape.
+pub fn fluid_extent_along(sc: &Scenario, dir: &Vec3) -> f64 {
+    let (lo, hi) = sc
+        .geometry
+        .iter()
+        .filter_map(|g| support_along(g, dir))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (a, b)| {
+            (lo.min(a), hi.max(b))
+        });
+    if hi >= lo { hi - lo } else { 0.0 }
+}
+
 /// Sphere radius of a spherical cap of volume `v` and contact angle `theta` [rad].
 pub fn cap_radius(v: f64, theta: f64) -> f64 {
     let c = theta.cos();

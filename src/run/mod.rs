@@ -110,26 +110,33 @@ impl RunOutcome {
     }
 }
 
-/// Prepare a simulation: validate geometry and dt.
-pub fn prepare(
-    sc: Scenario,
-    allow_unstable_dt: bool,
-) -> Result<(Simulation, Vec<stability::Limit>), RunError> {
-    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| sc.error_at(&k, m))?;
+/// The stability limits of a scenario ([`stability::limits`]) with the fluid's height along
+/// gravity from the shapes' analytic extents plus one spacing: nothing is built.
+pub fn stability_limits(sc: &Scenario) -> Vec<stability::Limit> {
     let g = Vec3::from(sc.numerics.gravity);
     let dir = if g.norm() > 0.0 {
         g.normalize()
     } else {
         Vec3::z()
     };
-    let nf = sim.particles.n_fluid();
-    let h = measure::extent_along(&sim.particles.pos[..nf], &dir) + sc.numerics.l0;
-    let limits = stability::limits(&sc, h);
+    let h = crate::geometry::fluid_extent_along(sc, &dir) + sc.numerics.l0;
+    stability::limits(sc, h)
+}
+
+/// Prepare a simulation: check dt against the stability limits (from the scenario's
+/// parameters alone, so an unstable dt is refused before anything is built), then build
+/// and validate the geometry.
+pub fn prepare(
+    sc: Scenario,
+    allow_unstable_dt: bool,
+) -> Result<(Simulation, Vec<stability::Limit>), RunError> {
+    let limits = stability_limits(&sc);
     stability::check(
         &sc,
         &limits,
         allow_unstable_dt || sc.numerics.allow_unstable_dt,
     )?;
+    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| sc.error_at(&k, m))?;
     Ok((sim, limits))
 }
 
