@@ -9,7 +9,7 @@ use serde::Serialize;
 /// One stability limit on dt.
 #[derive(Debug, Clone, Serialize)]
 pub struct Limit {
-    /// `courant`, `viscous` (later `capillary`).
+    /// `Courant`, `viscous`, `capillary` or `surface-force`.
     pub name: &'static str,
     /// Largest stable dt [s].
     pub dt_max_s: f64,
@@ -32,6 +32,11 @@ pub struct UnstableDt {
     /// How the limit was computed.
     pub formula: String,
 }
+
+/// Safety factor of the surface-force limit: the 0.25 of the SPH force condition
+/// dt <= 0.25 sqrt(h / |a|) (Monaghan 1992; Morris, Fox & Zhu 1997), which keeps the
+/// displacement a dt^2 the surface force makes in one step below l0 / 16.
+pub const SURFACE_FORCE_SAFETY: f64 = 0.25;
 
 /// The limits for a scenario whose fluid spans `fluid_height` along gravity.
 pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
@@ -70,6 +75,22 @@ pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
             name: "capillary",
             dt_max_s: (liquid.density * n.l0.powi(3) / (2.0 * std::f64::consts::PI * g)).sqrt(),
             formula: format!("sqrt(rho l0^3 / (2 pi gamma)) (Brackbill), gamma = {g} N/m"),
+        });
+        // The explicit surface force's own limit (docs/known-problems.md, "The surface-force
+        // time-step limit"): dt <= 0.25 sqrt(l0 / a_s), the force condition of Monaghan
+        // (1992) and Morris et al. (1997) with their factor 0.25, for the surface force's
+        // acceleration scale a_s = 2 pi gamma / (rho l0^2), Brackbill's capillary scale. The
+        // largest surface acceleration measured on glass-coarse is 1.0 a_s; it is Morris
+        // (2000) and Adami, Hu & Adams (2010)'s capillary condition 0.25 sqrt(rho h^3 / (2 pi
+        // sigma)) with h = l0.
+        let a_s = 2.0 * std::f64::consts::PI * g / (liquid.density * n.l0 * n.l0);
+        out.push(Limit {
+            name: "surface-force",
+            dt_max_s: SURFACE_FORCE_SAFETY * (n.l0 / a_s).sqrt(),
+            formula: format!(
+                "{SURFACE_FORCE_SAFETY} sqrt(l0 / a_s), a_s = 2 pi gamma / (rho l0^2) = {a_s:.4e} \
+                 m/s^2 the surface force's acceleration scale (Morris 2000), gamma = {g} N/m"
+            ),
         });
     }
     out
