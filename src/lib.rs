@@ -8,6 +8,7 @@
 pub mod calibrate;
 pub mod free_surface;
 pub mod geometry;
+pub mod interrupt;
 pub mod io;
 pub mod kernel;
 pub mod measure;

@@ -347,16 +347,17 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
             max_particles,
             quiet,
         } => {
+            // Before anything is built: the set-up checks the flag too.
+            ctrlc::set_handler(|| {
+                run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)
+            })
+            .ok();
             let name = scenario.unwrap_or_else(|| builtin::DEFAULT.to_string());
             let mut set = set;
             if let Some(n) = max_particles {
                 set.push(format!("numerics.max_particles={n}"));
             }
             let sc = builtin::load(&name, &set)?;
-            ctrlc::set_handler(|| {
-                run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)
-            })
-            .ok();
             let opts = RunOptions {
                 out,
                 runs_dir: PathBuf::from("runs"),
@@ -366,7 +367,14 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 allow_unstable_dt,
                 quiet,
             };
-            let outcome = run::run(sc, &opts)?;
+            let outcome = match run::run(sc, &opts) {
+                // Ctrl-C / SIGTERM during the build: a stop the user asked for, exit 0.
+                Err(e @ run::RunError::Interrupted(_)) => {
+                    eprintln!("{e}");
+                    return Ok(ExitCode::SUCCESS);
+                }
+                r => r?,
+            };
             let summary = serde_json::to_value(&outcome.summary).unwrap_or_default();
             eprint!("{}", nureru::report::human_summary(&summary, &outcome.dir));
             println!("output: {}", outcome.dir.display());

@@ -151,3 +151,65 @@ fn a_killed_run_is_reported_as_abandoned() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// SIGTERM during the set-up (defect 3): the build of a 1.6e7-particle plate (allowed by
+/// --max-particles; tens of seconds and GBs to build) stops within 2 s with exit 0, saying
+/// it was interrupted; nothing claims a run that did not happen.
+#[test]
+fn sigterm_during_the_set_up_stops_it_within_two_seconds() {
+    let dir = scratch("exit-setup");
+    let sc = dir.join("big.toml");
+    std::fs::write(
+        &sc,
+        BASE.replace("count = [10, 10]", "count = [2000, 2000]"),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nureru"))
+        .args([
+            "run",
+            sc.to_str().unwrap(),
+            "--max-particles",
+            "20000000",
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the set-up ended early"
+    );
+    signal(&child, "-TERM");
+    let t = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break Some(s);
+        }
+        if t.elapsed() > Duration::from_secs(10) {
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let secs = t.elapsed().as_secs_f64();
+    if status.is_none() {
+        child.kill().unwrap();
+    }
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(secs < 2.0, "still running {secs:.1} s after SIGTERM: {err}");
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    if out.join("summary.json").exists() {
+        let s = summary(&out);
+        assert_eq!(s["status"], "interrupted", "{s}");
+        assert_eq!(s["steps"], 0, "{s}");
+    } else {
+        assert!(err.contains("nothing was written"), "{err}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

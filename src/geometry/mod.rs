@@ -8,6 +8,7 @@
 //! distance, measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is
 //! fine).
 
+use crate::interrupt;
 use crate::particles::{Kind, Vec3};
 use crate::scenario::{Geometry, Rotation, Scenario};
 use nalgebra::{Rotation3, Unit};
@@ -49,6 +50,9 @@ fn ball(c: Vec3, r: f64, l0: f64, keep: impl Fn(&Vec3) -> bool) -> Vec<Key> {
     let mut out = Vec::new();
     let rr = (r / l0) * (r / l0) - EPS;
     for k in range(c.z - r, c.z + r, l0) {
+        if interrupt::requested() {
+            break; // `build` reports it
+        }
         for j in range(c.y - r, c.y + r, l0) {
             for i in range(c.x - r, c.x + r, l0) {
                 let p = at([i, j, k], l0);
@@ -71,6 +75,9 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
         Geometry::Box { min, max } => {
             let mut out = Vec::new();
             for k in range(min[2], max[2], l0) {
+                if interrupt::requested() {
+                    break; // `build` reports it
+                }
                 for j in range(min[1], max[1], l0) {
                     for i in range(min[0], max[0], l0) {
                         out.push([i, j, k]);
@@ -200,6 +207,9 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let mut out = Vec::new();
             for layer in 0..(wall_layers + dummy_layers) {
                 for j in 0..count[1] as i64 {
+                    if interrupt::requested() {
+                        break; // `build` reports it
+                    }
                     for i in 0..count[0] as i64 {
                         let dx = (i - count[0] as i64 / 2) as f64 * l0;
                         let dy = (j - count[1] as i64 / 2) as f64 * l0;
@@ -225,6 +235,9 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let mut out = Vec::new();
             for k in (lo[2] - t)..=top {
                 for j in (lo[1] - t)..=(hi[1] + t) {
+                    if interrupt::requested() {
+                        break; // `build` reports it
+                    }
                     for i in (lo[0] - t)..=(hi[0] + t) {
                         let idx = [i, j, k];
                         let d = (0..3)
@@ -264,6 +277,9 @@ fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
     }
 }
 
+/// Items between two looks at the interruption flag in the build's long loops.
+const CHECK_EVERY: usize = 1 << 16;
+
 /// Fraction of l0 below which the max-norm distance of a fluid and a solid particle counts as
 /// an overlap (just below 1, so that the exact l0 gap of lattice-aligned solids is accepted).
 const OVERLAP: f64 = 1.0 - 1e-6;
@@ -275,7 +291,9 @@ fn chebyshev(p: &Vec3, s: &Vec3, rot: Option<&Rotation3<f64>>) -> f64 {
     d.amax()
 }
 
-/// Build all particles of a scenario. Errors are (dotted key, message).
+/// Build all particles of a scenario. Errors are (dotted key, message); an interruption
+/// ([`crate::interrupt`]) stops the build within one lattice row and returns
+/// `(interrupt::KEY, ..)`.
 pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let l0 = sc.numerics.l0;
     let mut fluid_keys: Vec<(Key, usize)> = Vec::new();
@@ -285,7 +303,9 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     // Rotation of each geometry entry (None: unrotated or fluid).
     let mut rotation: Vec<Option<Rotation3<f64>>> = vec![None; sc.geometry.len()];
     for (gi, g) in sc.geometry.iter().enumerate() {
+        interrupt::check("building the geometry")?;
         if let Some(keys) = fluid_points(g, l0) {
+            interrupt::check("building the geometry")?;
             if keys.is_empty() {
                 return Err((
                     format!("geometry[{gi}]"),
@@ -303,7 +323,10 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
                 rotation[gi] = Some(rotation_of(r));
                 solid.extend(pts.into_iter().map(|(p, k)| (p, k, gi)));
             } else {
-                for (p, kind) in pts {
+                for (n, (p, kind)) in pts.into_iter().enumerate() {
+                    if n % CHECK_EVERY == 0 {
+                        interrupt::check("building the geometry")?;
+                    }
                     let key = key_of(&p, l0);
                     match solid_at.get(&key) {
                         Some(&s) => {
@@ -320,6 +343,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
             }
         }
     }
+    interrupt::check("building the geometry")?;
     if fluid_keys.is_empty() {
         return Err((
             "geometry".into(),
@@ -333,9 +357,15 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let bucket = |p: &Vec3| [0, 1, 2].map(|a| (p[a] / cell).floor() as i64);
     let mut near: HashMap<Key, Vec<usize>> = HashMap::new();
     for (s, (p, _, _)) in solid.iter().enumerate() {
+        if s % CHECK_EVERY == 0 {
+            interrupt::check("checking the geometry for overlaps")?;
+        }
         near.entry(bucket(p)).or_default().push(s);
     }
-    for (k, gi) in &fluid_keys {
+    for (n, (k, gi)) in fluid_keys.iter().enumerate() {
+        if n % CHECK_EVERY == 0 {
+            interrupt::check("checking the geometry for overlaps")?;
+        }
         let p = at(*k, l0);
         let b = bucket(&p);
         for dk in -1..=1 {

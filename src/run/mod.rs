@@ -6,109 +6,24 @@ pub mod equilibrium;
 mod frames;
 pub mod progress;
 pub mod summary;
+mod types;
 
 use crate::io;
 use crate::measure;
 use crate::particles::{Kind, Vec3};
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::Scenario;
 use crate::stability;
 use crate::step::{SimError, Simulation};
 use frames::Frames;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::path::Path;
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 use summary::{Counts, Series, Stat, Summary};
+pub use types::{RunError, RunOptions, RunOutcome};
 
-/// Set by the Ctrl-C handler; the loop stops cleanly at the next step.
-pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// How to run.
-#[derive(Debug, Clone, Default)]
-pub struct RunOptions {
-    /// Output directory (None: `runs/<scenario>`, never overwriting).
-    pub out: Option<PathBuf>,
-    /// Base folder of default output directories.
-    pub runs_dir: PathBuf,
-    /// Replace nureru's files in an existing `out`.
-    pub force: bool,
-    /// Override the number of steps.
-    pub steps: Option<u64>,
-    /// Override the end time [s].
-    pub end_time: Option<f64>,
-    /// Run even when dt exceeds a stability limit.
-    pub allow_unstable_dt: bool,
-    /// No progress output.
-    pub quiet: bool,
-}
-
-impl RunOptions {
-    /// A quiet run of the scenario as written into `out`, replacing nureru's files there
-    /// (sweep cases, tests).
-    pub fn quiet_into(out: PathBuf) -> Self {
-        let runs_dir = out
-            .parent()
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        Self {
-            out: Some(out),
-            runs_dir,
-            force: true,
-            steps: None,
-            end_time: None,
-            allow_unstable_dt: false,
-            quiet: true,
-        }
-    }
-}
-
-/// Anything that stops a run before it starts, or an output failure.
-#[derive(Debug, thiserror::Error)]
-pub enum RunError {
-    /// Bad scenario.
-    #[error(transparent)]
-    Scenario(#[from] ScenarioError),
-    /// Unstable dt.
-    #[error(transparent)]
-    Unstable(#[from] stability::UnstableDt),
-    /// Output failure.
-    #[error(transparent)]
-    Io(#[from] io::IoError),
-    /// A command-line value that cannot be run (named by its flag).
-    #[error("{flag}: {message}")]
-    Option {
-        /// The flag, e.g. `--end-time`.
-        flag: &'static str,
-        /// What is wrong.
-        message: String,
-    },
-    /// Output failure (plain std).
-    #[error("writing {path}: {source}")]
-    Write {
-        /// File.
-        path: PathBuf,
-        /// OS error.
-        source: std::io::Error,
-    },
-}
-
-/// The result of a run that started.
-#[derive(Debug)]
-pub struct RunOutcome {
-    /// Where the files are.
-    pub dir: PathBuf,
-    /// What summary.json says.
-    pub summary: Summary,
-}
-
-impl RunOutcome {
-    /// Whether the run completed (or was interrupted by the user) without diverging.
-    pub fn ok(&self) -> bool {
-        matches!(
-            self.summary.status.as_str(),
-            "completed" | "interrupted" | "equilibrium"
-        )
-    }
-}
+/// Set by the Ctrl-C handler; the set-up and the loop stop cleanly at the next check.
+pub use crate::interrupt::INTERRUPTED;
 
 /// The stability limits of a scenario ([`stability::limits`]) with the fluid's height along
 /// gravity from the shapes' analytic extents plus one spacing: nothing is built.
@@ -136,7 +51,13 @@ pub fn prepare(
         &limits,
         allow_unstable_dt || sc.numerics.allow_unstable_dt,
     )?;
-    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| sc.error_at(&k, m))?;
+    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| {
+        if k == crate::interrupt::KEY {
+            RunError::Interrupted(m)
+        } else {
+            sc.error_at(&k, m).into()
+        }
+    })?;
     Ok((sim, limits))
 }
 
@@ -184,6 +105,18 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let scen_path = dir.join("scenario.toml");
     std::fs::write(&scen_path, sc.to_toml()).map_err(write_err(&scen_path))?;
     let total = sc.total_steps();
+    if crate::interrupt::requested() {
+        // Stopped during the build: say so before the (long, for a big solid) first frames.
+        let mut summary = initial_summary(&sim, limits);
+        summary.status = "interrupted".into();
+        summary.message = Some(
+            "interrupted (Ctrl-C or a termination signal) during the set-up, before the first \
+             frame"
+                .into(),
+        );
+        summary.write_even_when_full(&dir.join("summary.json"))?;
+        return Ok(RunOutcome { dir, summary });
+    }
     let mut frames = Frames::new(&dir, &sim)?;
     let series_path = dir.join("series.csv");
     let mut columns: Vec<String> = [
@@ -215,21 +148,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let mut monitor = equilibrium::Monitor::default();
     let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
 
-    let mut summary = Summary {
-        scenario: sc.name.clone(),
-        status: "running".into(),
-        particles: Counts {
-            fluid: sim.particles.n_fluid(),
-            wall: sim.particles.count(Kind::Wall),
-            dummy: sim.particles.count(Kind::Dummy),
-            ..Default::default()
-        },
-        threads: rayon::current_num_threads(),
-        stability: limits,
-        version: env!("CARGO_PKG_VERSION").into(),
-        pid: Some(std::process::id()),
-        ..Default::default()
-    };
+    let mut summary = initial_summary(&sim, limits);
     summary.write(&dir.join("summary.json"))?;
     // An output that fails mid-run stops the run, which says so in summary.json and
     // returns the error.
@@ -262,6 +181,15 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         }
         let t = Instant::now();
         match sim.step() {
+            Err(SimError::Interrupted(_)) => {
+                status = "interrupted";
+                message = Some(format!(
+                    "interrupted (Ctrl-C or a termination signal) during the neighbour search \
+                     of step {}",
+                    sim.steps + 1
+                ));
+                break;
+            }
             Ok(st) => {
                 step_ms.push(t.elapsed().as_secs_f64() * 1e3);
                 work += st.surface_work_j.0 + st.surface_work_j.1;
@@ -289,7 +217,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                         "{e}; the last good frame (t = {:.6e} s) was written",
                         sim.time
                     ),
-                    SimError::NoFluid(_) => e.to_string(),
+                    SimError::NoFluid(_) | SimError::Interrupted(_) => e.to_string(),
                 });
                 break;
             }
@@ -436,6 +364,25 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     }
     written?;
     Ok(RunOutcome { dir, summary })
+}
+
+/// summary.json at the start of a run: status `running`, the particle counts, the limits.
+fn initial_summary(sim: &Simulation, limits: Vec<stability::Limit>) -> Summary {
+    Summary {
+        scenario: sim.scenario.name.clone(),
+        status: "running".into(),
+        particles: Counts {
+            fluid: sim.particles.n_fluid(),
+            wall: sim.particles.count(Kind::Wall),
+            dummy: sim.particles.count(Kind::Dummy),
+            ..Default::default()
+        },
+        threads: rayon::current_num_threads(),
+        stability: limits,
+        version: env!("CARGO_PKG_VERSION").into(),
+        pid: Some(std::process::id()),
+        ..Default::default()
+    }
 }
 
 /// The energy budget of a drop on a plate ([`energy`]), None unless the run measures a

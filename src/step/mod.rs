@@ -71,6 +71,7 @@ impl Simulation {
     /// Build the initial particles of a validated scenario.
     pub fn new(scenario: Scenario) -> Result<Self, (String, String)> {
         let built = geometry::build(&scenario)?;
+        crate::interrupt::check("building the particle store")?;
         let n = &scenario.numerics;
         let radii = Radii::new(n.l0, n.re_grad, n.re_lap, n.re_nd);
         let particles = Particles::new(&built.fluid, &built.solid);
@@ -108,9 +109,12 @@ impl Simulation {
             .to_vec();
         let mut full: Vec<u32> = (0..nf as u32).collect();
         full.extend_from_slice(&order);
+        crate::interrupt::check("sorting the solid particles")?;
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
+        crate::interrupt::check("binning the solid particles")?;
         sim.forces = crate::models::from_scenario(&sim.scenario, &sim.radii)?;
+        crate::interrupt::check("setting up the surface-force model")?;
         if sim.scenario.pressure.gradient_form == "consistent" {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
         }
@@ -179,6 +183,11 @@ impl Simulation {
         let t = Instant::now();
         let searches = self.candidates.rebuilds;
         self.search_neighbours();
+        // The first search of a big set-up is long: a stop requested meanwhile ends the
+        // step here, before anything but the fluid's order has changed.
+        if crate::interrupt::requested() {
+            return Err(SimError::Interrupted(self.steps));
+        }
         st.neighbours_ms = ms(t);
         st.neighbour_rebuild = self.candidates.rebuilds > searches;
         let saved = (

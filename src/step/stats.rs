@@ -18,6 +18,10 @@ pub enum SimError {
     /// Every fluid particle has left the domain.
     #[error("no fluid particle left in the domain at step {0}")]
     NoFluid(u64),
+    /// An interruption ([`crate::interrupt`]) was requested during the step's neighbour
+    /// search; the state is that of the start of the step (the fluid maybe re-sorted).
+    #[error("interrupted during the neighbour search of step {}", .0 + 1)]
+    Interrupted(u64),
 }
 
 /// Timings [ms] and solver figures of the last step.
