@@ -139,3 +139,79 @@ fn sweep_end_time_is_checked_as_a_flag() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Run `nureru args` in `cwd`, killed after 60 s (a hang fails instead of blocking the
+/// suite); returns (exit code, stderr).
+fn nureru_guarded(cwd: &std::path::Path, args: &[&str]) -> (Option<i32>, String) {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_nureru"))
+        .args(args)
+        .current_dir(cwd)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t.elapsed().as_secs() > 60 {
+            child.kill().unwrap();
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let o = child.wait_with_output().unwrap();
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// `nureru mesh --smoothing 1e9` hung (issue 28, defect 9a): the compact support (and with
+/// it the work) is bounded, each bound named with its flag.
+#[test]
+fn mesh_sizes_are_bounded_naming_the_flag_and_the_limit() {
+    let dir = scratch("checked-mesh");
+    let sc = dir.join("s.toml");
+    std::fs::write(&sc, BASE).unwrap();
+    let run = dir.join("run");
+    let (o, _) = nureru(
+        &dir,
+        &[
+            "run",
+            sc.to_str().unwrap(),
+            "--out",
+            run.to_str().unwrap(),
+            "-q",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let run = run.to_str().unwrap();
+    for (flag, value, needles) in [
+        (
+            "--smoothing",
+            "1e9",
+            ["--smoothing", "1000000000", "at most 16"],
+        ),
+        ("--smoothing", "inf", ["--smoothing", "inf", "at most 16"]),
+        (
+            "--radius",
+            "1e3",
+            ["--radius", "1000", "at most 2 l0 = 2e-4 m"],
+        ),
+        (
+            "--smooth-iterations",
+            "100000000",
+            ["--smooth-iterations", "100000000", "at most 1000"],
+        ),
+    ] {
+        let (code, err) = nureru_guarded(&dir, &["mesh", run, flag, value]);
+        assert_eq!(code, Some(2), "{flag} {value}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{flag} {value}: no {n:?} in {err}");
+        }
+    }
+    // Inside the bounds it meshes.
+    let (code, err) = nureru_guarded(&dir, &["mesh", run, "--smoothing", "6"]);
+    assert_eq!(code, Some(0), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -101,6 +101,13 @@ pub struct Resolved {
     pub smooth_iterations: usize,
 }
 
+/// Largest `smoothing` (compact support in particle radii): 16, four times the default.
+pub const MAX_SMOOTHING: f64 = 16.0;
+/// Largest particle `radius` in spacings l0 (the default is l0 / 2).
+pub const MAX_RADIUS_L0: f64 = 2.0;
+/// Most Laplacian smoothing iterations.
+pub const MAX_SMOOTH_ITERATIONS: usize = 1000;
+
 impl MeshParams {
     /// Fill in the defaults for particle spacing `l0` and check the values.
     pub fn resolve(&self, l0: f64) -> Result<Resolved, MeshError> {
@@ -111,19 +118,44 @@ impl MeshParams {
         }
         let radius = self.radius.unwrap_or(0.5 * l0);
         let smoothing = self.smoothing.unwrap_or(4.0);
+        let cube = self.cube.unwrap_or(0.5);
+        let smooth_iterations = self.smooth_iterations.unwrap_or(0);
+        // The flag of `nureru mesh` and the key of `[output.mesh]` have the same name.
+        let bad = |name: &str, v: f64, rule: &str| {
+            MeshError::Input(format!(
+                "mesh parameter {name} (--{} or [output.mesh] {name}) = {v} must be {rule}",
+                name.replace('_', "-")
+            ))
+        };
+        // Upper bounds first: the work (the iso value's lattice sums, the reconstruction's
+        // grid) grows with the compact support in spacings, smoothing · radius / l0.
+        if !(radius.is_finite() && radius > 0.0 && radius <= MAX_RADIUS_L0 * l0) {
+            return Err(bad(
+                "radius",
+                radius,
+                &format!(
+                    "a positive length of at most {MAX_RADIUS_L0} l0 = {:e} m",
+                    MAX_RADIUS_L0 * l0
+                ),
+            ));
+        }
+        if !(smoothing.is_finite() && smoothing > 1.0 && smoothing <= MAX_SMOOTHING) {
+            return Err(bad(
+                "smoothing",
+                smoothing,
+                &format!("above 1 and at most {MAX_SMOOTHING} (times the radius)"),
+            ));
+        }
+        if smooth_iterations > MAX_SMOOTH_ITERATIONS {
+            return Err(bad(
+                "smooth_iterations",
+                smooth_iterations as f64,
+                &format!("at most {MAX_SMOOTH_ITERATIONS}"),
+            ));
+        }
         let iso = self
             .iso
             .unwrap_or_else(|| boundary_iso(smoothing * radius / l0));
-        let cube = self.cube.unwrap_or(0.5);
-        let bad = |name: &str, v: f64, rule: &str| {
-            MeshError::Input(format!("mesh parameter {name} = {v} must be {rule}"))
-        };
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(bad("radius", radius, "a positive length in metres"));
-        }
-        if !(smoothing.is_finite() && smoothing > 1.0) {
-            return Err(bad("smoothing", smoothing, "above 1 (times the radius)"));
-        }
         if !(iso.is_finite() && iso > 0.0 && iso < 1.0) {
             return Err(bad("iso", iso, "between 0 and 1"));
         }
@@ -135,7 +167,7 @@ impl MeshParams {
             compact_support: smoothing * radius,
             iso,
             cube_size: cube * radius,
-            smooth_iterations: self.smooth_iterations.unwrap_or(0),
+            smooth_iterations,
         })
     }
 }
