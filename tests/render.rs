@@ -251,3 +251,66 @@ fn a_splashed_particle_does_not_shrink_the_drop_in_the_picture() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `nureru render` refuses any summary.json that is not one nureru writes (issue 28, defect
+/// 9b: random bytes were accepted while a truncated file was refused), with exit 2 and the
+/// file named; a killed run's summary (`running`, its process gone) is still rendered, and
+/// read as `abandoned`.
+#[test]
+fn render_refuses_a_summary_json_that_is_not_a_summary() {
+    let dir = fake_run("badsummary", None);
+    let render = |dir: &std::path::Path| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_nureru"))
+            .args([
+                "render",
+                dir.to_str().unwrap(),
+                "--width",
+                "160",
+                "--height",
+                "120",
+            ])
+            .output()
+            .expect("nureru render");
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    // Bytes of a fixed pseudo-random sequence (not UTF-8).
+    let mut x: u32 = 0x9e37_79b9;
+    let noise: Vec<u8> = (0..4096)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            (x >> 24) as u8
+        })
+        .collect();
+    let cases: [(&str, Vec<u8>); 5] = [
+        ("random bytes", noise),
+        (
+            "truncated",
+            b"{\"scenario\": \"cap\", \"status\": \"compl".to_vec(),
+        ),
+        ("an array", b"[1, 2, 3]".to_vec()),
+        ("an object without status", b"{\"steps\": 3}".to_vec()),
+        ("a number status", b"{\"status\": 7}".to_vec()),
+    ];
+    for (what, bytes) in cases {
+        std::fs::write(dir.join("summary.json"), bytes).unwrap();
+        let (code, err) = render(&dir);
+        assert_eq!(code, Some(2), "{what}: {err}");
+        assert!(err.contains("summary.json"), "{what}: {err}");
+    }
+    // A killed run's summary: status running, and a pid no process has (above pid_max).
+    std::fs::write(
+        dir.join("summary.json"),
+        "{\"scenario\": \"cap\", \"status\": \"running\", \"steps\": 0, \"pid\": 4294967295}",
+    )
+    .unwrap();
+    let (code, err) = render(&dir);
+    assert_eq!(code, Some(0), "{err}");
+    let v = nureru::report::read_summary(&dir).unwrap();
+    assert_eq!(v["status"], "abandoned", "{v}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -58,14 +58,22 @@ fn solid_mesh(path: &Path, l0: f64, frame: ([f64; 3], [f64; 3])) -> Result<Mesh,
     Ok(mesh)
 }
 
-/// `contact_angle_half_deg` of `summary.json`, if present.
+/// `contact_angle_half_deg` of `summary.json`, if present. No summary.json is fine (a run
+/// directory put together by hand); one that is not a summary nureru writes (not UTF-8, not
+/// JSON, not an object with a `status`) is an error naming the file. A killed run's summary
+/// (`running`, its process gone) is read as `abandoned` ([`crate::report::read_summary`]).
 fn summary_angle(dir: &Path) -> Result<Option<f64>, MeshError> {
     let path = dir.join("summary.json");
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    if !path.exists() {
         return Ok(None);
-    };
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| invalid(&path, format!("not JSON: {e}")))?;
+    }
+    let v = crate::report::read_summary(dir).map_err(|e| invalid(&path, e.to_string()))?;
+    if !v.get("status").is_some_and(serde_json::Value::is_string) {
+        return Err(invalid(
+            &path,
+            "not a nureru summary: it has no `status` string".to_string(),
+        ));
+    }
     Ok(v.get("contact_angle_half_deg").and_then(|a| a.as_f64()))
 }
 
