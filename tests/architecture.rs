@@ -8,17 +8,27 @@ use std::path::Path;
 /// layers only. (The command line, `main.rs`, sits above all and uses the crate by name.)
 const LAYERS: &[&[&str]] = &[
     // Data and leaf utilities: particles, the weight function, reductions, file formats.
-    &["particles", "kernel", "reduce", "test_rng", "io", "cap"],
+    &[
+        "particles",
+        "kernel",
+        "reduce",
+        "test_rng",
+        "io",
+        "cap",
+        "interrupt",
+    ],
     // Neighbour search, discrete operators, surface reconstruction.
     &["neighbors", "operators", "mesh"],
     // The pressure solve, free-surface detection; plots of files.
     &["pressure", "free_surface", "plot"],
-    // Physics models and materials; reports and pictures of runs.
-    &["models", "report", "render"],
+    // Physics models and materials; reports of runs (then their pictures).
+    &["models", "report"],
+    &["render"],
     // The scenario: the description of a run, read and checked.
     &["scenario"],
     // What is built from a scenario before stepping.
-    &["geometry", "stability"],
+    &["geometry"],
+    &["stability"],
     &["step"],
     &["measure"],
     &["run"],

@@ -8,6 +8,7 @@
 //! distance, measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is
 //! fine).
 
+use crate::interrupt;
 use crate::particles::{Kind, Vec3};
 use crate::scenario::{Geometry, Rotation, Scenario};
 use nalgebra::{Rotation3, Unit};
@@ -49,6 +50,9 @@ fn ball(c: Vec3, r: f64, l0: f64, keep: impl Fn(&Vec3) -> bool) -> Vec<Key> {
     let mut out = Vec::new();
     let rr = (r / l0) * (r / l0) - EPS;
     for k in range(c.z - r, c.z + r, l0) {
+        if interrupt::requested() {
+            break; // `build` reports it
+        }
         for j in range(c.y - r, c.y + r, l0) {
             for i in range(c.x - r, c.x + r, l0) {
                 let p = at([i, j, k], l0);
@@ -71,6 +75,9 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
         Geometry::Box { min, max } => {
             let mut out = Vec::new();
             for k in range(min[2], max[2], l0) {
+                if interrupt::requested() {
+                    break; // `build` reports it
+                }
                 for j in range(min[1], max[1], l0) {
                     for i in range(min[0], max[0], l0) {
                         out.push([i, j, k]);
@@ -114,6 +121,70 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
 
 pub use crate::cap::cap_radius;
 
+/// The interval `[lo, hi]` of `x · dir` over a shape's points, from its analytic bounds (the
+/// exact support of a sphere or ellipsoid, the bounding box of a box, hemisphere or cap);
+/// None for solids and a cap without size.
+fn support_along(g: &Geometry, dir: &Vec3) -> Option<(f64, f64)> {
+    let boxed = |lo: Vec3, hi: Vec3| {
+        let (c, h) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
+        let r = h.x.abs() * dir.x.abs() + h.y.abs() * dir.y.abs() + h.z.abs() * dir.z.abs();
+        (c.dot(dir) - r, c.dot(dir) + r)
+    };
+    Some(match g {
+        Geometry::Box { min, max } => boxed(v3(min), v3(max)),
+        Geometry::Sphere { center, radius } => {
+            let c = v3(center).dot(dir);
+            (c - radius, c + radius)
+        }
+        Geometry::Ellipsoid { center, semi_axes } => {
+            let r = v3(semi_axes).component_mul(dir).norm();
+            let c = v3(center).dot(dir);
+            (c - r, c + r)
+        }
+        Geometry::Hemisphere { center, radius } => {
+            let c = v3(center);
+            let r = Vec3::new(*radius, *radius, 0.0);
+            boxed(c - r, c + r + Vec3::new(0.0, 0.0, *radius))
+        }
+        Geometry::Cap {
+            base_center,
+            contact_angle_deg,
+            radius,
+            volume,
+        } => {
+            let (b, th) = (v3(base_center), contact_angle_deg.to_radians());
+            let r = match (radius, volume) {
+                (Some(r), _) => *r,
+                (None, Some(v)) => cap_radius(*v, th),
+                (None, None) => return None,
+            };
+            // The base circle's radius below 90°, the sphere's above.
+            let a = if th < std::f64::consts::FRAC_PI_2 {
+                r * th.sin()
+            } else {
+                r
+            };
+            let top = r * (1.0 - th.cos());
+            boxed(b - Vec3::new(a, a, 0.0), b + Vec3::new(a, a, top))
+        }
+        Geometry::Plate { .. } | Geometry::Tank { .. } => return None,
+    })
+}
+
+/// The extent of the scenario's fluid along the unit vector `dir` from the shapes'
+/// analytic bounds, before anything is built: at least the extent of the fluid particles'
+/// centres (each lies inside its shape). 0 without a fluid shape.
+pub fn fluid_extent_along(sc: &Scenario, dir: &Vec3) -> f64 {
+    let (lo, hi) = sc
+        .geometry
+        .iter()
+        .filter_map(|g| support_along(g, dir))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (a, b)| {
+            (lo.min(a), hi.max(b))
+        });
+    if hi >= lo { hi - lo } else { 0.0 }
+}
+
 /// Solid particles of a plate or tank (None for fluid shapes).
 /// Solid particles of one shape and the shape's rotation.
 type SolidShape<'a> = (Vec<(Vec3, Kind)>, &'a Option<Rotation>);
@@ -132,6 +203,9 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let mut out = Vec::new();
             for layer in 0..(wall_layers + dummy_layers) {
                 for j in 0..count[1] as i64 {
+                    if interrupt::requested() {
+                        break; // `build` reports it
+                    }
                     for i in 0..count[0] as i64 {
                         let dx = (i - count[0] as i64 / 2) as f64 * l0;
                         let dy = (j - count[1] as i64 / 2) as f64 * l0;
@@ -157,6 +231,9 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let mut out = Vec::new();
             for k in (lo[2] - t)..=top {
                 for j in (lo[1] - t)..=(hi[1] + t) {
+                    if interrupt::requested() {
+                        break; // `build` reports it
+                    }
                     for i in (lo[0] - t)..=(hi[0] + t) {
                         let idx = [i, j, k];
                         let d = (0..3)
@@ -196,6 +273,9 @@ fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
     }
 }
 
+/// Items between two looks at the interruption flag in the build's long loops.
+const CHECK_EVERY: usize = 1 << 16;
+
 /// Fraction of l0 below which the max-norm distance of a fluid and a solid particle counts as
 /// an overlap (just below 1, so that the exact l0 gap of lattice-aligned solids is accepted).
 const OVERLAP: f64 = 1.0 - 1e-6;
@@ -207,7 +287,9 @@ fn chebyshev(p: &Vec3, s: &Vec3, rot: Option<&Rotation3<f64>>) -> f64 {
     d.amax()
 }
 
-/// Build all particles of a scenario. Errors are (dotted key, message).
+/// Build all particles of a scenario. Errors are (dotted key, message); an interruption
+/// ([`crate::interrupt`]) stops the build within one lattice row and returns
+/// `(interrupt::KEY, ..)`.
 pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let l0 = sc.numerics.l0;
     let mut fluid_keys: Vec<(Key, usize)> = Vec::new();
@@ -217,7 +299,9 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     // Rotation of each geometry entry (None: unrotated or fluid).
     let mut rotation: Vec<Option<Rotation3<f64>>> = vec![None; sc.geometry.len()];
     for (gi, g) in sc.geometry.iter().enumerate() {
+        interrupt::check("building the geometry")?;
         if let Some(keys) = fluid_points(g, l0) {
+            interrupt::check("building the geometry")?;
             if keys.is_empty() {
                 return Err((
                     format!("geometry[{gi}]"),
@@ -235,7 +319,10 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
                 rotation[gi] = Some(rotation_of(r));
                 solid.extend(pts.into_iter().map(|(p, k)| (p, k, gi)));
             } else {
-                for (p, kind) in pts {
+                for (n, (p, kind)) in pts.into_iter().enumerate() {
+                    if n % CHECK_EVERY == 0 {
+                        interrupt::check("building the geometry")?;
+                    }
                     let key = key_of(&p, l0);
                     match solid_at.get(&key) {
                         Some(&s) => {
@@ -252,6 +339,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
             }
         }
     }
+    interrupt::check("building the geometry")?;
     if fluid_keys.is_empty() {
         return Err((
             "geometry".into(),
@@ -265,9 +353,15 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let bucket = |p: &Vec3| [0, 1, 2].map(|a| (p[a] / cell).floor() as i64);
     let mut near: HashMap<Key, Vec<usize>> = HashMap::new();
     for (s, (p, _, _)) in solid.iter().enumerate() {
+        if s % CHECK_EVERY == 0 {
+            interrupt::check("checking the geometry for overlaps")?;
+        }
         near.entry(bucket(p)).or_default().push(s);
     }
-    for (k, gi) in &fluid_keys {
+    for (n, (k, gi)) in fluid_keys.iter().enumerate() {
+        if n % CHECK_EVERY == 0 {
+            interrupt::check("checking the geometry for overlaps")?;
+        }
         let p = at(*k, l0);
         let b = bucket(&p);
         for dk in -1..=1 {
