@@ -16,9 +16,19 @@ pub fn requested() -> bool {
     INTERRUPTED.load(Ordering::Relaxed)
 }
 
-/// `Err((KEY, message))` naming what was being built, when an interruption was requested.
-pub fn check(during: &str) -> Result<(), (String, String)> {
-    if requested() {
+/// Items a loop handles before it looks at the flag: a set-up smaller than this is not
+/// stopped (it ends in milliseconds, and the time loop stops it at step 0).
+pub const CHECK_EVERY: usize = 1 << 16;
+
+/// Whether a loop that has handled `done` items should stop: only past [`CHECK_EVERY`].
+pub fn stop_after(done: usize) -> bool {
+    done >= CHECK_EVERY && requested()
+}
+
+/// `Err((KEY, message))` naming what was being built, when an interruption was requested
+/// and the work so far (`done` items) is past [`CHECK_EVERY`].
+pub fn check(done: usize, during: &str) -> Result<(), (String, String)> {
+    if stop_after(done) {
         Err((KEY.to_string(), format!("interrupted while {during}")))
     } else {
         Ok(())

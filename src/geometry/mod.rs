@@ -49,8 +49,9 @@ fn range(lo: f64, hi: f64, l0: f64) -> std::ops::RangeInclusive<i64> {
 fn ball(c: Vec3, r: f64, l0: f64, keep: impl Fn(&Vec3) -> bool) -> Vec<Key> {
     let mut out = Vec::new();
     let rr = (r / l0) * (r / l0) - EPS;
-    for k in range(c.z - r, c.z + r, l0) {
-        if interrupt::requested() {
+    let plane = range(c.y - r, c.y + r, l0).count() * range(c.x - r, c.x + r, l0).count();
+    for (n, k) in range(c.z - r, c.z + r, l0).enumerate() {
+        if interrupt::stop_after(n * plane) {
             break; // `build` reports it
         }
         for j in range(c.y - r, c.y + r, l0) {
@@ -75,7 +76,7 @@ fn fluid_points(g: &Geometry, l0: f64) -> Option<Vec<Key>> {
         Geometry::Box { min, max } => {
             let mut out = Vec::new();
             for k in range(min[2], max[2], l0) {
-                if interrupt::requested() {
+                if interrupt::stop_after(out.len()) {
                     break; // `build` reports it
                 }
                 for j in range(min[1], max[1], l0) {
@@ -207,7 +208,7 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let mut out = Vec::new();
             for layer in 0..(wall_layers + dummy_layers) {
                 for j in 0..count[1] as i64 {
-                    if interrupt::requested() {
+                    if interrupt::stop_after(out.len()) {
                         break; // `build` reports it
                     }
                     for i in 0..count[0] as i64 {
@@ -233,9 +234,12 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             let t = (wall_layers + dummy_layers) as i64;
             let top = if *closed { hi[2] + t } else { hi[2] };
             let mut out = Vec::new();
+            let row = (hi[0] - lo[0] + 2 * t + 1).max(0) as usize;
+            let mut scanned = 0usize;
             for k in (lo[2] - t)..=top {
                 for j in (lo[1] - t)..=(hi[1] + t) {
-                    if interrupt::requested() {
+                    scanned += row;
+                    if interrupt::stop_after(scanned) {
                         break; // `build` reports it
                     }
                     for i in (lo[0] - t)..=(hi[0] + t) {
@@ -278,7 +282,7 @@ fn rotate(points: &mut [(Vec3, Kind)], r: &Rotation) {
 }
 
 /// Items between two looks at the interruption flag in the build's long loops.
-const CHECK_EVERY: usize = 1 << 16;
+const CHECK_EVERY: usize = interrupt::CHECK_EVERY;
 
 /// Fraction of l0 below which the max-norm distance of a fluid and a solid particle counts as
 /// an overlap (just below 1, so that the exact l0 gap of lattice-aligned solids is accepted).
@@ -302,10 +306,13 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let mut solid_at: HashMap<Key, usize> = HashMap::new();
     // Rotation of each geometry entry (None: unrotated or fluid).
     let mut rotation: Vec<Option<Rotation3<f64>>> = vec![None; sc.geometry.len()];
+    let made = |f: &[(Key, usize)], s: &[(Vec3, Kind, usize)]| f.len() + s.len();
     for (gi, g) in sc.geometry.iter().enumerate() {
-        interrupt::check("building the geometry")?;
         if let Some(keys) = fluid_points(g, l0) {
-            interrupt::check("building the geometry")?;
+            interrupt::check(
+                made(&fluid_keys, &solid) + keys.len(),
+                "building the geometry",
+            )?;
             if keys.is_empty() {
                 return Err((
                     format!("geometry[{gi}]"),
@@ -325,7 +332,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
             } else {
                 for (n, (p, kind)) in pts.into_iter().enumerate() {
                     if n % CHECK_EVERY == 0 {
-                        interrupt::check("building the geometry")?;
+                        interrupt::check(n, "building the geometry")?;
                     }
                     let key = key_of(&p, l0);
                     match solid_at.get(&key) {
@@ -343,7 +350,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
             }
         }
     }
-    interrupt::check("building the geometry")?;
+    interrupt::check(made(&fluid_keys, &solid), "building the geometry")?;
     if fluid_keys.is_empty() {
         return Err((
             "geometry".into(),
@@ -358,13 +365,13 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let mut near: HashMap<Key, Vec<usize>> = HashMap::new();
     for (s, (p, _, _)) in solid.iter().enumerate() {
         if s % CHECK_EVERY == 0 {
-            interrupt::check("checking the geometry for overlaps")?;
+            interrupt::check(s, "checking the geometry for overlaps")?;
         }
         near.entry(bucket(p)).or_default().push(s);
     }
     for (n, (k, gi)) in fluid_keys.iter().enumerate() {
         if n % CHECK_EVERY == 0 {
-            interrupt::check("checking the geometry for overlaps")?;
+            interrupt::check(n + solid.len(), "checking the geometry for overlaps")?;
         }
         let p = at(*k, l0);
         let b = bucket(&p);

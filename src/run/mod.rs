@@ -105,8 +105,8 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let scen_path = dir.join("scenario.toml");
     std::fs::write(&scen_path, sc.to_toml()).map_err(write_err(&scen_path))?;
     let total = sc.total_steps();
-    if crate::interrupt::requested() {
-        // Stopped during the build: say so before the (long, for a big solid) first frames.
+    if crate::interrupt::stop_after(sim.particles.len()) {
+        // Stopped at the end of a big build: say so before its (long) first frames.
         let mut summary = initial_summary(&sim, limits);
         summary.status = "interrupted".into();
         summary.message = Some(

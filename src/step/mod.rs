@@ -71,7 +71,8 @@ impl Simulation {
     /// Build the initial particles of a validated scenario.
     pub fn new(scenario: Scenario) -> Result<Self, (String, String)> {
         let built = geometry::build(&scenario)?;
-        crate::interrupt::check("building the particle store")?;
+        let size = built.fluid.len() + built.solid.len();
+        crate::interrupt::check(size, "building the particle store")?;
         let n = &scenario.numerics;
         let radii = Radii::new(n.l0, n.re_grad, n.re_lap, n.re_nd);
         let particles = Particles::new(&built.fluid, &built.solid);
@@ -109,12 +110,12 @@ impl Simulation {
             .to_vec();
         let mut full: Vec<u32> = (0..nf as u32).collect();
         full.extend_from_slice(&order);
-        crate::interrupt::check("sorting the solid particles")?;
+        crate::interrupt::check(size, "sorting the solid particles")?;
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
-        crate::interrupt::check("binning the solid particles")?;
+        crate::interrupt::check(size, "binning the solid particles")?;
         sim.forces = crate::models::from_scenario(&sim.scenario, &sim.radii)?;
-        crate::interrupt::check("setting up the surface-force model")?;
+        crate::interrupt::check(size, "setting up the surface-force model")?;
         if sim.scenario.pressure.gradient_form == "consistent" {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
         }
@@ -185,7 +186,7 @@ impl Simulation {
         self.search_neighbours();
         // The first search of a big set-up is long: a stop requested meanwhile ends the
         // step here, before anything but the fluid's order has changed.
-        if crate::interrupt::requested() {
+        if crate::interrupt::stop_after(self.particles.len()) {
             return Err(SimError::Interrupted(self.steps));
         }
         st.neighbours_ms = ms(t);
