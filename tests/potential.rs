@@ -131,7 +131,7 @@ fn wetting_scenarios_check_the_capillary_limit() {
         "natsume",
         &sideways,
         "wetting.eq37_direction",
-        "force, normal",
+        "expected `force` or `normal`",
     );
     refused(
         "kondo",

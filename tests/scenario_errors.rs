@@ -252,25 +252,22 @@ fn out_of_range_zlib_level_names_key_and_line() {
 
 #[test]
 fn gradient_form_names_key_and_line() {
-    // The sum form is the adjoint of the plain divergence: with M^-1 it is refused.
-    let text = format!("{BASE}\n[pressure]\ngradient_form = \"sum\"\n");
-    let e = parse_err(&text);
-    assert!(matches!(e, ScenarioError::Invalid { .. }), "{e:?}");
-    assert_names(
-        &e,
-        "pressure.gradient_form",
-        line_of(&text, "gradient_form =", 1),
-    );
-    assert!(e.to_string().contains("corrected_gradient = false"), "{e}");
-    let text = format!("{BASE}\n[pressure]\ngradient_form = \"average\"\n");
-    let e = parse_err(&text);
-    assert_names(
-        &e,
-        "pressure.gradient_form",
-        line_of(&text, "gradient_form =", 1),
-    );
-    assert!(e.to_string().contains("difference, sum"), "{e}");
-    let ok = format!("{BASE}\n[pressure]\ngradient_form = \"sum\"\ncorrected_gradient = false\n");
+    // The sum form without its projection is no longer a pressure step (docs/natsume.md):
+    // refused with the key, its line and the forms there are.
+    for form in ["sum", "average"] {
+        let text = format!("{BASE}\n[pressure]\ngradient_form = \"{form}\"\n");
+        let e = parse_err(&text);
+        assert_names(
+            &e,
+            "pressure.gradient_form",
+            line_of(&text, "gradient_form =", 1),
+        );
+        assert!(
+            e.to_string().contains("`difference` or `consistent`"),
+            "{e}"
+        );
+    }
+    let ok = format!("{BASE}\n[pressure]\ngradient_form = \"consistent\"\n");
     assert!(Scenario::from_toml(&ok, "ok.toml").is_ok());
 }
 

@@ -79,7 +79,7 @@ fn eq37_along_the_normal_orders_the_solids_like_young() {
     // of Young's rate (0.36 and 0.18 along F_i). Still short of Young at both ends.
     let caps = caps();
     let spec = WettingSpec {
-        eq37_direction: "normal".into(),
+        eq37_direction: nureru::scenario::wetting::Eq37Direction::Normal,
         ..WettingSpec::default()
     }
     .cap_reading();

@@ -107,13 +107,33 @@ pub struct Numerics {
     pub max_particles: Option<u64>,
 }
 
+/// `pressure.solver`: the linear solver of the Laplacian PPE.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Solver {
+    /// Jacobi-preconditioned CG (deterministic for any thread count).
+    PcgJacobi,
+    /// Algebraic-multigrid-preconditioned CG (feature `amg`).
+    AmgCg,
+}
+
+/// `pressure.gradient_form`: which pressure step the time step takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GradientForm {
+    /// The Laplacian PPE and the P_j − P_i gradient (docs/method.md §6–§8).
+    Difference,
+    /// The consistent projection (docs/method.md §9).
+    Consistent,
+}
+
 /// `[pressure]`: PPE (METHOD §4.4, §4.5) and PCG.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PressureParams {
     /// Linear solver: `pcg-jacobi` (default, deterministic for any thread count) or
     /// `amg-cg` (algebraic-multigrid-preconditioned CG, feature `amg`).
-    pub solver: String,
+    pub solver: Solver,
     /// Relative residual ‖r‖/‖b‖ at which PCG stops.
     pub tolerance: f64,
     /// Iteration cap of PCG.
@@ -148,7 +168,7 @@ pub struct PressureParams {
     /// Pressure step: `"difference"` (the Laplacian PPE with the P_j − P_i gradient,
     /// docs/method.md §6–§8) or `"consistent"` (the projection whose gradient is the negative
     /// adjoint of its divergence, docs/method.md §9).
-    pub gradient_form: String,
+    pub gradient_form: GradientForm,
     /// Weight β of the pair-Laplacian pressure stabilisation of the consistent projection
     /// (`crate::pressure::projection::Operator::normal_mul_into`; 0 = off; 1 by default).
     pub stabilisation: f64,
@@ -402,7 +422,7 @@ fn d_three() -> u32 {
 impl Default for PressureParams {
     fn default() -> Self {
         Self {
-            solver: "pcg-jacobi".into(),
+            solver: Solver::PcgJacobi,
             tolerance: 1e-8,
             max_iterations: 2000,
             gamma_tm: 0.05,
@@ -417,7 +437,7 @@ impl Default for PressureParams {
             monaghan_eps_pos: 0.01,
             monaghan_power: 4,
             corrected_gradient: true,
-            gradient_form: "difference".into(),
+            gradient_form: GradientForm::Difference,
             stabilisation: 1.0,
             collision_distance: 0.8,
             wall_collision_distance: 0.9,

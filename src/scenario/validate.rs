@@ -139,21 +139,11 @@ pub fn validate(sc: &Scenario) -> Check {
     }
 
     let p = &sc.pressure;
-    match p.solver.as_str() {
-        "pcg-jacobi" => {}
-        "amg-cg" if cfg!(feature = "amg") => {}
-        "amg-cg" => {
-            return Err((
-                "pressure.solver".into(),
-                "`amg-cg` needs nureru built with the `amg` feature".into(),
-            ));
-        }
-        other => {
-            return Err((
-                "pressure.solver".into(),
-                format!("unknown solver `{other}`; known: pcg-jacobi, amg-cg"),
-            ));
-        }
+    if p.solver == super::Solver::AmgCg && !cfg!(feature = "amg") {
+        return Err((
+            "pressure.solver".into(),
+            "`amg-cg` needs nureru built with the `amg` feature".into(),
+        ));
     }
     if !(p.tolerance > 0.0 && p.tolerance < 1.0) {
         return Err((
@@ -191,15 +181,6 @@ pub fn validate(sc: &Scenario) -> Check {
             return Err((
                 k.into(),
                 format!("must be between 0 (off) and 1.5 (in l0), got {v}"),
-            ));
-        }
-    }
-    match p.gradient_form.as_str() {
-        "difference" | "consistent" => {}
-        other => {
-            return Err((
-                "pressure.gradient_form".into(),
-                format!("unknown form `{other}`; known: difference, consistent"),
             ));
         }
     }

@@ -14,8 +14,15 @@ use serde::{Deserialize, Serialize};
 /// Known model names.
 pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
 
-/// Known directions of eq. (37)'s force on the wetting targets (`eq37_direction`).
-pub const EQ37_DIRECTIONS: &[&str] = &["force", "normal"];
+/// `wetting.eq37_direction`: the direction of eq. (37)'s force on the wetting targets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Eq37Direction {
+    /// Along F_i of eq. (36): the second line of eq. (37) read literally (the default).
+    Force,
+    /// Along n^in with the normal part F_i · n^in: the first line.
+    Normal,
+}
 
 /// `[wetting]`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -65,13 +72,13 @@ pub struct WettingSpec {
     /// the normal part F_i · n^in, the first line: `d (P^n − P^n|flat) / h n^in`, P^n the
     /// force in the normal direction). Outer particles are the same either way (F^l is
     /// along n^in). `natsume` only.
-    pub eq37_direction: String,
+    pub eq37_direction: Eq37Direction,
 }
 
 impl WettingSpec {
     /// Whether eq. (37) acts on the targets along n^in (`eq37_direction = "normal"`).
     pub fn eq37_along_normal(&self) -> bool {
-        self.eq37_direction == "normal"
+        self.eq37_direction == Eq37Direction::Normal
     }
 
     /// The classifier of this table for spacing `l0` (lengths from l0 units to metres), with
@@ -154,7 +161,7 @@ impl Default for WettingSpec {
             heaviside_width: 0.75,
             calibrate: true,
             calibration_relaxed: crate::models::surface_tension::natsume2022::RELAXED_FACTOR,
-            eq37_direction: "force".into(),
+            eq37_direction: Eq37Direction::Force,
         }
     }
 }
@@ -177,19 +184,6 @@ pub struct ResolvedWetting {
 type Check<T> = Result<T, (String, String)>;
 
 /// `wetting.KEY` must be one of `known`: the error names what it is and the known values.
-fn one_of(key: &str, value: &str, known: &[&str], what: &str, note: &str) -> Check<()> {
-    if known.contains(&value) {
-        return Ok(());
-    }
-    Err((
-        format!("wetting.{key}"),
-        format!(
-            "unknown {what} `{value}`; known: {} ({note})",
-            known.join(", ")
-        ),
-    ))
-}
-
 /// Components [N/m] → library units [mJ/m²].
 fn energy_of(c: [f64; 3]) -> SurfaceEnergy {
     SurfaceEnergy::new(c[0] * 1e3, c[1] * 1e3, c[2] * 1e3)
@@ -391,13 +385,6 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             ),
         ));
     }
-    one_of(
-        "eq37_direction",
-        &w.eq37_direction,
-        EQ37_DIRECTIONS,
-        "direction",
-        "eq. 37's second and first line",
-    )?;
     for (key, v) in [("eta", w.eta), ("beta1", w.beta1), ("beta2", w.beta2)] {
         if !(v > 0.0 && v < 1.0) {
             return Err((

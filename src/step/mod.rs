@@ -13,7 +13,7 @@ use crate::particles::{Kind, Particles, Vec3};
 use crate::pressure::pcg;
 use crate::pressure::tanaka_masunaga2010::NO_ROW;
 use crate::reduce;
-use crate::scenario::{Liquid, Scenario};
+use crate::scenario::{GradientForm, Liquid, Scenario};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -116,7 +116,7 @@ impl Simulation {
         crate::interrupt::check(size, "binning the solid particles")?;
         sim.forces = crate::scenario::wetting::surface_models(&sim.scenario, &sim.radii)?;
         crate::interrupt::check(size, "setting up the surface-force model")?;
-        if sim.scenario.pressure.gradient_form == "consistent" {
+        if sim.scenario.pressure.gradient_form == GradientForm::Consistent {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
         }
         Ok(sim)
@@ -212,7 +212,7 @@ impl Simulation {
         // 5. PPE at r*.
         let t = Instant::now();
         self.mark_pressure_walls(&dirichlet);
-        if self.scenario.pressure.gradient_form == "consistent" {
+        if self.scenario.pressure.gradient_form == GradientForm::Consistent {
             let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, dt);
             st.solve_ms = ms(t);
             st.ppe_iterations = info.iterations;
@@ -232,9 +232,11 @@ impl Simulation {
             .map(|r| self.particles.press[r.particle as usize])
             .collect();
         let p = &self.scenario.pressure;
-        let info = match p.solver.as_str() {
+        let info = match p.solver {
             #[cfg(feature = "amg")]
-            "amg-cg" => crate::pressure::amg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations),
+            crate::scenario::Solver::AmgCg => {
+                crate::pressure::amg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations)
+            }
             _ => pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations),
         };
         self.store_pressure(&rows, &x);
