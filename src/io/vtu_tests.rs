@@ -42,24 +42,33 @@ fn bits3(v: &[[f64; 3]]) -> Vec<u64> {
     v.iter().flatten().map(|x| x.to_bits()).collect()
 }
 
+/// The pressure, velocity and kind fields of a frame, as the run writes them.
+fn three_fields<'a>(
+    pressure: &'a [f64],
+    velocity: &'a [[f64; 3]],
+    kind: &'a [i32],
+) -> [Field<'a>; 3] {
+    [
+        Field {
+            name: "pressure",
+            data: FieldData::Scalar(pressure),
+        },
+        Field {
+            name: "velocity",
+            data: FieldData::Vector(velocity),
+        },
+        Field {
+            name: "kind",
+            data: FieldData::Int(kind),
+        },
+    ]
+}
+
 fn roundtrip(n: usize) {
     let dir = unique_temp_dir("vtu");
     let path = dir.join("frame_000001.vtu");
     let (points, pressure, velocity, kind) = sample(n);
-    let fields = [
-        Field {
-            name: "pressure",
-            data: FieldData::Scalar(&pressure),
-        },
-        Field {
-            name: "velocity",
-            data: FieldData::Vector(&velocity),
-        },
-        Field {
-            name: "kind",
-            data: FieldData::Int(&kind),
-        },
-    ];
+    let fields = three_fields(&pressure, &velocity, &kind);
     write_vtu_with_level(&path, &points, &fields, 1).unwrap();
 
     let text = std::fs::read_to_string(&path).unwrap();
@@ -102,20 +111,7 @@ fn uncompressed_level_zero_roundtrip() {
     let dir = unique_temp_dir("vtu-plain");
     let path = dir.join("plain.vtu");
     let (points, pressure, velocity, kind) = sample(300);
-    let fields = [
-        Field {
-            name: "pressure",
-            data: FieldData::Scalar(&pressure),
-        },
-        Field {
-            name: "velocity",
-            data: FieldData::Vector(&velocity),
-        },
-        Field {
-            name: "kind",
-            data: FieldData::Int(&kind),
-        },
-    ];
+    let fields = three_fields(&pressure, &velocity, &kind);
     write_vtu_with_level(&path, &points, &fields, 0).unwrap();
     let text = std::fs::read_to_string(&path).unwrap();
     assert!(!text.contains("compressor="));
@@ -155,20 +151,7 @@ fn special_float_values_survive() {
 fn empty_point_set() {
     let dir = unique_temp_dir("vtu-empty");
     let path = dir.join("empty.vtu");
-    let fields = [
-        Field {
-            name: "pressure",
-            data: FieldData::Scalar(&[]),
-        },
-        Field {
-            name: "velocity",
-            data: FieldData::Vector(&[]),
-        },
-        Field {
-            name: "kind",
-            data: FieldData::Int(&[]),
-        },
-    ];
+    let fields = three_fields(&[], &[], &[]);
     write_vtu(&path, &[], &fields).unwrap();
     // VTK rejects a Piece without these attributes, even when empty.
     let text = std::fs::read_to_string(&path).unwrap();
