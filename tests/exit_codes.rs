@@ -81,24 +81,25 @@ fn calibrate_exits_1_when_its_drop_diverges() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `nureru run SCENARIO EXTRA… --out OUT -q` in the background, its stderr piped.
+fn spawn_run(sc: &Path, out: &Path, extra: &[&str]) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_nureru"))
+        .args(["run", sc.to_str().unwrap()])
+        .args(extra)
+        .args(["--out", out.to_str().unwrap(), "-q"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
 /// Start a long run in the background and wait until it is stepping (summary.json written
 /// and the first frame there). Returns the child and its output directory.
 fn start_long_run(dir: &Path) -> (std::process::Child, std::path::PathBuf) {
     let sc = dir.join("long.toml");
     std::fs::write(&sc, BASE.replace("steps = 1\n", "steps = 10000000\n")).unwrap();
     let out = dir.join("out");
-    let child = Command::new(env!("CARGO_BIN_EXE_nureru"))
-        .args([
-            "run",
-            sc.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "-q",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let child = spawn_run(&sc, &out, &[]);
     let t = Instant::now();
     while !out.join("frames/fluid_000000.vtu").exists() {
         assert!(
@@ -165,20 +166,7 @@ fn sigterm_during_the_set_up_stops_it_within_two_seconds() {
     )
     .unwrap();
     let out = dir.join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_nureru"))
-        .args([
-            "run",
-            sc.to_str().unwrap(),
-            "--max-particles",
-            "20000000",
-            "--out",
-            out.to_str().unwrap(),
-            "-q",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_run(&sc, &out, &["--max-particles", "20000000"]);
     std::thread::sleep(Duration::from_millis(1000));
     assert!(
         child.try_wait().unwrap().is_none(),
