@@ -211,19 +211,18 @@ impl Simulation {
 
         // 5. PPE at r*.
         let t = Instant::now();
-        self.mark_pressure_walls(&dirichlet);
+        st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
         if self.scenario.pressure.gradient_form == GradientForm::Consistent {
+            // 5.–6. The projection solves and corrects in one (no wall rows to mark).
             let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, dt);
             st.solve_ms = ms(t);
-            st.ppe_iterations = info.iterations;
-            st.ppe_residual = info.residual;
-            st.ppe_rows = nrows;
-            st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
+            st.record_solve(&info, nrows);
             let t = Instant::now();
             st.kinetic_gain_j = [predicted, collided, corrected];
             self.record_fields(&n_star, &dirichlet);
             return self.finish_step(st, saved, t, dt);
         }
+        self.mark_pressure_walls(&dirichlet);
         let (a, b, rows) = self.assemble_ppe(&n_k, &dirichlet, dt);
         st.assembly_ms = ms(t);
         let t = Instant::now();
@@ -242,11 +241,8 @@ impl Simulation {
         self.store_pressure(&rows, &x);
         self.release_unpressurised_walls();
         st.solve_ms = ms(t);
-        st.ppe_iterations = info.iterations;
-        st.ppe_residual = info.residual;
-        st.ppe_rows = rows.len();
+        st.record_solve(&info, rows.len());
         st.ppe_nnz = a.nnz();
-        st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
 
         // 6. Correction, 8. diagnostics.
         let t = Instant::now();

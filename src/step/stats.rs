@@ -66,6 +66,13 @@ pub struct StepStats {
 }
 
 impl StepStats {
+    /// The pressure solve's iterations, residual and row count.
+    pub fn record_solve(&mut self, info: &crate::pressure::pcg::SolveInfo, rows: usize) {
+        self.ppe_iterations = info.iterations;
+        self.ppe_residual = info.residual;
+        self.ppe_rows = rows;
+    }
+
     /// Total wall time of the step [ms].
     pub fn total_ms(&self) -> f64 {
         self.neighbours_ms
