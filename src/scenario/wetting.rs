@@ -64,7 +64,7 @@ pub struct WettingSpec {
     pub calibrate: bool,
     /// With `calibrate`: the relaxed-drop factor of METHOD §12.4 on top of the lattice-sphere
     /// k_cal (the part of the surface force the MPS projection does not turn into pressure;
-    /// measured by `nureru calibrate`, default [`natsume2022::RELAXED_FACTOR`](crate::models::surface_tension::natsume2022::RELAXED_FACTOR); 1 = the
+    /// measured by `nureru calibrate`, default [`natsume2022::RELAXED_FACTOR`]; 1 = the
     /// static lattice-sphere calibration only).
     pub calibration_relaxed: f64,
     /// Direction of eq. (37)'s force on the wetting targets: `force` (along F_i of eq. 36,
