@@ -4,7 +4,7 @@
 //! angle 30–150°, next to the continuum value cos θ_Y − cos θ, and each column's preferred
 //! angle (where Q turns from negative to positive).
 //!
-//! `cargo run --release --example cap_work -- [natsume|kondo|readings|dry-wet] [key=value ...]` with
+//! `cargo run --release --example cap_work -- [natsume|kondo|adhesion|readings|dry-wet] [key=value ...]` with
 //! keys of the `[wetting]` table that change the force (`heaviside_width`,
 //! `r_wn`, `re_st`, ...).
 //!
@@ -259,6 +259,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for (col, &y) in columns.iter_mut().zip(&youngs) {
             let f = match model.as_str() {
                 "kondo" => cap.kondo_forces(y),
+                "adhesion" => cap.adhesion_forces(y),
                 _ => cap.natsume_forces(&spec.cap_reading(), y),
             };
             let q = cap.spreading_work(&f);

@@ -24,6 +24,8 @@ pub struct Built {
     pub fluid: Vec<Vec3>,
     /// Solid positions with kind (wall or dummy).
     pub solid: Vec<(Vec3, Kind)>,
+    /// The `[[geometry]]` entry each solid particle comes from (same order as `solid`).
+    pub solid_shape: Vec<usize>,
     /// Lower corner of the domain.
     pub domain_min: Vec3,
     /// Upper corner of the domain.
@@ -199,6 +201,7 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             wall_layers,
             dummy_layers,
             rotate,
+            ..
         } => {
             let c = v3(center);
             let mut out = Vec::new();
@@ -224,6 +227,7 @@ fn solid_points(g: &Geometry, l0: f64) -> Option<SolidShape<'_>> {
             dummy_layers,
             closed,
             rotate,
+            ..
         } => {
             let lo: Key = [0, 1, 2].map(|a| (min[a] / l0 - EPS).ceil() as i64);
             let hi: Key = [0, 1, 2].map(|a| (max[a] / l0 + EPS).floor() as i64);
@@ -421,6 +425,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     }
     Ok(Built {
         fluid,
+        solid_shape: solid.iter().map(|s| s.2).collect(),
         solid: solid.into_iter().map(|(p, k, _)| (p, k)).collect(),
         domain_min,
         domain_max,

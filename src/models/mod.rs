@@ -26,6 +26,8 @@ pub struct SurfaceContext<'a> {
     pub n_fluid: usize,
     /// Liquid density [kg/m³].
     pub rho: f64,
+    /// Persistent id of every particle (per-particle material tables are indexed by it).
+    pub id: &'a [u32],
 }
 
 /// A force per unit volume on liquid particles, evaluated explicitly at r^k (METHOD §9.1).
@@ -34,6 +36,16 @@ pub trait SurfaceForce: Send + Sync {
     fn name(&self) -> &'static str;
     /// Add the acceleration F^surf_i / ρ of every fluid particle i to `acc[i]`.
     fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport;
+    /// The surface energy the model implies [J] (relative to the bulk), for models that
+    /// derive from one; None otherwise.
+    fn energy(&self, _ctx: &SurfaceContext) -> Option<f64> {
+        None
+    }
+    /// The force [N] the liquid exerts through the model on each particle (zero on liquid
+    /// particles), for models whose liquid–solid forces are pair forces; None otherwise.
+    fn solid_reaction(&self, _ctx: &SurfaceContext) -> Option<Vec<Vec3>> {
+        None
+    }
 }
 
 /// What a surface-force model found this step, per fluid particle (empty vectors when the

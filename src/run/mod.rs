@@ -143,6 +143,13 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         }
         columns.push("surface_work_j".into());
     }
+    // Models that derive from an energy publish it with the gravitational and total energy.
+    let has_energy = sim.surface_energy().is_some();
+    if has_energy {
+        for c in ["surface_energy_j", "gravity_energy_j", "total_energy_j"] {
+            columns.push(c.into());
+        }
+    }
     let wall_top = wall_top_z(&sim);
     let mut budget = energy_budget(&sim, wall_top);
     let mut monitor = equilibrium::Monitor::default();
@@ -257,6 +264,15 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 monitor.push(sim.time, sim.kinetic_energy(), a);
                 row.extend([a.half, a.fit, a.volume].map(|v| v.unwrap_or(f64::NAN)));
                 row.push(work);
+            }
+            if has_energy {
+                // The lists of the positions now (the next step would build the same ones).
+                sim.search_neighbours();
+                let (s, g) = (
+                    sim.surface_energy().unwrap_or(f64::NAN),
+                    sim.gravity_energy(),
+                );
+                row.extend([s, g, sim.kinetic_energy() + s + g]);
             }
             if let Err(e) = series.row(&row).map_err(write_err(&series_path)) {
                 failure = Some(e);

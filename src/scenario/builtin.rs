@@ -7,6 +7,22 @@ pub const DEFAULT: &str = "glass-coarse";
 
 /// (name, TOML text) of every built-in scenario.
 pub const SCENARIOS: &[(&str, &str)] = &[
+    (
+        "adhesion-glass-coarse",
+        include_str!("../../scenarios/adhesion-glass-coarse.toml"),
+    ),
+    (
+        "adhesion-nylon-coarse",
+        include_str!("../../scenarios/adhesion-nylon-coarse.toml"),
+    ),
+    (
+        "adhesion-paraffin-coarse",
+        include_str!("../../scenarios/adhesion-paraffin-coarse.toml"),
+    ),
+    (
+        "two-materials-coarse",
+        include_str!("../../scenarios/two-materials-coarse.toml"),
+    ),
     ("dam-break", include_str!("../../scenarios/dam-break.toml")),
     (
         "droplet-paper",

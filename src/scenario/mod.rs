@@ -288,6 +288,10 @@ pub enum Geometry {
         /// Optional tilt.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         rotate: Option<Rotation>,
+        /// The plate's material (default: `wetting.solid`); only the `adhesion` model wets
+        /// each solid by its own material.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        material: Option<String>,
     },
     /// Tank around the inner region `[min, max]` (particle-centre extents of the fluid space).
     Tank {
@@ -307,7 +311,22 @@ pub enum Geometry {
         /// Optional tilt.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         rotate: Option<Rotation>,
+        /// The tank's material (default: `wetting.solid`), as for a plate.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        material: Option<String>,
     },
+}
+
+impl Geometry {
+    /// The material a solid shape names (None for fluid shapes and solids without one).
+    pub fn material(&self) -> Option<&str> {
+        match self {
+            Geometry::Plate { material, .. } | Geometry::Tank { material, .. } => {
+                material.as_deref()
+            }
+            _ => None,
+        }
+    }
 }
 
 /// `[domain]`.

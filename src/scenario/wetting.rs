@@ -5,6 +5,7 @@ use super::Scenario;
 use crate::kernel::Radii;
 use crate::models::SurfaceForce;
 use crate::models::kitazaki_hata1972::{self as kh, SurfaceEnergy};
+use crate::models::surface_tension::adhesion::AdhesionForce;
 use crate::models::surface_tension::classify::Classifier;
 use crate::models::surface_tension::kondo2007::{KondoForce, PotentialConstants};
 use crate::models::surface_tension::natsume2022;
@@ -12,7 +13,7 @@ use crate::models::surface_tension::virtual_work::Reading;
 use serde::{Deserialize, Serialize};
 
 /// Known model names.
-pub const MODELS: &[&str] = &["none", "kondo", "natsume"];
+pub const MODELS: &[&str] = &["none", "adhesion", "kondo", "natsume"];
 
 /// `wetting.eq37_direction`: the direction of eq. (37)'s force on the wetting targets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -28,7 +29,9 @@ pub enum Eq37Direction {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WettingSpec {
-    /// `none`, `kondo` (prescribed angle, METHOD §5.2) or `natsume` (the paper's model, §7).
+    /// `adhesion` (Kondo's potential with coefficients from the works of cohesion
+    /// and adhesion, per solid particle), `kondo` (prescribed angle, docs/method.md §5.2),
+    /// `natsume` (the paper's model, §7) or `none`.
     pub model: String,
     /// The solid the liquid wets: a `[materials.NAME]` with `surface_energy`, or a library
     /// solid (`nureru materials`).
@@ -107,17 +110,34 @@ impl WettingSpec {
     }
 }
 
-/// The surface-force models a scenario's `[wetting]` selects (none, `kondo` or `natsume`).
-/// Errors name the scenario key.
+/// The surface-force models a scenario's `[wetting]` selects (none, `adhesion`, `kondo` or
+/// `natsume`); `shape_of_id[id]` is the `[[geometry]]` entry of each solid particle (by
+/// persistent id; anything for liquid ids). Errors name the scenario key.
 pub fn surface_models(
     sc: &super::Scenario,
     radii: &Radii,
+    shape_of_id: &[usize],
 ) -> Result<Vec<Box<dyn SurfaceForce>>, (String, String)> {
     let Some(res) = sc.resolve_wetting()? else {
         return Ok(Vec::new());
     };
     let (w, l0) = (&sc.wetting, radii.l0);
     Ok(match w.model.as_str() {
+        "adhesion" => {
+            let by_shape = (0..sc.geometry.len())
+                .map(|gi| sc.work_of_adhesion(gi))
+                .collect::<Check<Vec<f64>>>()?;
+            let w_a: Vec<f64> = shape_of_id
+                .iter()
+                .map(|&gi| by_shape.get(gi).copied().unwrap_or(f64::NAN))
+                .collect();
+            vec![Box::new(AdhesionForce::new(
+                res.gamma_l,
+                &w_a,
+                l0,
+                w.re_st * l0,
+            ))]
+        }
         "kondo" => vec![Box::new(KondoForce::new(
             res.gamma_l,
             res.kondo_angle_deg.unwrap_or(90.0),
@@ -197,6 +217,51 @@ impl Scenario {
             Some(c) => Some(energy_of(c)),
             None => kh::find(name).map(|m| m.energy),
         }
+    }
+
+    /// The work of adhesion W_a = γ_l + γ_s − γ_sl [N/m] (eq. 28, γ_s − γ_sl from eq. 40) of
+    /// the liquid on the solid of `[[geometry]]` entry `gi`: its `material`, else the
+    /// `[wetting]` solid; NaN for a fluid shape.
+    pub fn work_of_adhesion(&self, gi: usize) -> Check<f64> {
+        let g = &self.geometry[gi];
+        let is_solid = matches!(
+            g,
+            super::Geometry::Plate { .. } | super::Geometry::Tank { .. }
+        );
+        if !is_solid {
+            return Ok(f64::NAN);
+        }
+        let gamma_l = self.liquid().surface_tension;
+        let Some(name) = g.material() else {
+            let res = self.resolve_wetting()?;
+            return match res {
+                Some(r) if r.gamma_s.is_finite() => Ok(gamma_l + r.gamma_s - r.gamma_sl),
+                _ => Err((
+                    "wetting.solid".into(),
+                    format!(
+                        "geometry[{gi}] has no `material` and [wetting] names no solid: set \
+                         `solid` or `young_angle_deg`, or the shape's `material`"
+                    ),
+                )),
+            };
+        };
+        let key = format!("geometry[{gi}].material");
+        let solid = self.surface_energy(name).ok_or_else(|| {
+            (
+                key.clone(),
+                format!(
+                    "unknown solid `{name}`: define [materials.{name}] with surface_energy, \
+                     or use a library solid (nureru materials)"
+                ),
+            )
+        })?;
+        let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
+            (
+                format!("materials.{}.surface_energy", self.fluid.material),
+                "γ_sl (eq. 40) needs the liquid's Kitazaki–Hata components".into(),
+            )
+        })?;
+        Ok(gamma_l + solid.total() * 1e-3 - kh::gamma_sl(&solid, &liquid) * 1e-3)
     }
 
     /// Resolve the wetting energies (None for `model = "none"`); errors name the key.
@@ -292,7 +357,9 @@ const KONDO_KEYS: &[&str] = &[
 /// Which model reads `key`, for the error message.
 fn uses(key: &str) -> &'static str {
     match key {
-        "contact_angle_deg" => "only `kondo` prescribes an angle; `natsume`'s comes from the solid",
+        "contact_angle_deg" => {
+            "only `kondo` prescribes an angle; the other models' comes from the solid"
+        }
         _ => "a `natsume` key",
     }
 }
@@ -302,6 +369,7 @@ fn uses(key: &str) -> &'static str {
 pub fn model_reads(model: &str, key: &str) -> bool {
     match model {
         "kondo" => KONDO_KEYS.contains(&key),
+        "adhesion" => KONDO_KEYS.contains(&key) && key != "contact_angle_deg",
         "natsume" => key != "contact_angle_deg",
         _ => true,
     }
@@ -349,6 +417,18 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             format!("wetting.{key}"),
             format!("is not used by the `{}` model ({})", w.model, uses(&key)),
         ));
+    }
+    for (gi, g) in sc.geometry.iter().enumerate() {
+        if g.material().is_some() && w.model != "adhesion" {
+            return Err((
+                format!("geometry[{gi}].material"),
+                format!(
+                    "only the `adhesion` wetting model wets each solid by its own material \
+                     (model is `{}`)",
+                    w.model
+                ),
+            ));
+        }
     }
     if w.model == "none" {
         return Ok(());
@@ -414,5 +494,11 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             "the wetting model needs the liquid's surface tension > 0 [N/m]".into(),
         ));
     }
-    sc.resolve_wetting().map(|_| ())
+    sc.resolve_wetting()?;
+    if w.model == "adhesion" {
+        for gi in 0..sc.geometry.len() {
+            sc.work_of_adhesion(gi)?;
+        }
+    }
+    Ok(())
 }

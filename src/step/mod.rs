@@ -114,7 +114,10 @@ impl Simulation {
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
         crate::interrupt::check(size, "binning the solid particles")?;
-        sim.forces = crate::scenario::wetting::surface_models(&sim.scenario, &sim.radii)?;
+        let mut shape_of_id = vec![usize::MAX; size];
+        shape_of_id[nf..].copy_from_slice(&built.solid_shape);
+        sim.forces =
+            crate::scenario::wetting::surface_models(&sim.scenario, &sim.radii, &shape_of_id)?;
         crate::interrupt::check(size, "setting up the surface-force model")?;
         if sim.scenario.pressure.gradient_form == GradientForm::Consistent {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
@@ -299,14 +302,7 @@ impl Simulation {
     /// frames read them there).
     fn surface_accelerations(&mut self) {
         let mut acc = vec![Vec3::zeros(); self.particles.n_fluid()];
-        let ctx = SurfaceContext {
-            cloud: self.cloud(),
-            vel: &self.particles.vel,
-            nl: &self.nl,
-            radii: &self.radii,
-            n_fluid: self.particles.n_fluid(),
-            rho: self.liquid.density,
-        };
+        let ctx = self.surface_context();
         let mut report = SurfaceReport::default();
         for f in &self.forces {
             let r = f.accumulate(&ctx, &mut acc);
@@ -321,6 +317,46 @@ impl Simulation {
         }
         report.accel = acc;
         self.surface = report;
+    }
+
+    /// What the surface-force models see: the particles and neighbour lists as they stand
+    /// (the lists of the last step, or of [`Simulation::refresh_neighbours`]).
+    pub fn surface_context(&self) -> SurfaceContext<'_> {
+        SurfaceContext {
+            cloud: self.cloud(),
+            vel: &self.particles.vel,
+            nl: &self.nl,
+            radii: &self.radii,
+            n_fluid: self.particles.n_fluid(),
+            rho: self.liquid.density,
+            id: &self.particles.id,
+        }
+    }
+
+    /// The surface energy the models imply [J] (None when no model derives from one).
+    pub fn surface_energy(&self) -> Option<f64> {
+        let ctx = self.surface_context();
+        let e: Vec<f64> = self.forces.iter().filter_map(|f| f.energy(&ctx)).collect();
+        (!e.is_empty()).then(|| e.iter().sum())
+    }
+
+    /// Gravitational potential energy of the liquid [J], −Σ m g·x (zero at the origin).
+    pub fn gravity_energy(&self) -> f64 {
+        let m = self.liquid.density * self.radii.l0.powi(3);
+        let (p, g) = (&self.particles.pos, self.gravity);
+        -m * reduce::sum(self.particles.n_fluid(), |i| g.dot(&p[i]))
+    }
+
+    /// The force [N] the liquid exerts on each particle through the surface models' pair
+    /// forces (zero on liquid particles; None when no model has pair forces with solids).
+    pub fn solid_reaction(&self) -> Option<Vec<Vec3>> {
+        let ctx = self.surface_context();
+        let mut parts = self.forces.iter().filter_map(|f| f.solid_reaction(&ctx));
+        let mut out = parts.next()?;
+        for p in parts {
+            out.iter_mut().zip(p).for_each(|(a, b)| *a += b);
+        }
+        Some(out)
     }
 
     /// The work of the surface force in the coming predictor (see

@@ -197,9 +197,9 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     if let Some(m) = args
         .models
         .iter()
-        .find(|m| !["natsume", "kondo"].contains(&m.as_str()))
+        .find(|m| !["natsume", "kondo", "adhesion"].contains(&m.as_str()))
     {
-        bail!("--models: unknown model `{m}`; known: natsume, kondo");
+        bail!("--models: unknown model `{m}`; known: natsume, kondo, adhesion");
     }
     if !(args.end_time.is_finite() && args.end_time > 0.0) {
         bail!(
@@ -287,10 +287,10 @@ fn static_angles(models: &[String], angles: &[f64], plan: &Plan) -> Result<Vec<O
             continue;
         };
         let spec = case_scenario(m, first, plan)?.1.wetting;
-        let model = if m == "kondo" {
-            virtual_work::Model::Kondo
-        } else {
-            virtual_work::Model::Natsume
+        let model = match m.as_str() {
+            "kondo" => virtual_work::Model::Kondo,
+            "adhesion" => virtual_work::Model::Adhesion,
+            _ => virtual_work::Model::Natsume,
         };
         let forced: Vec<f64> = angles
             .iter()

@@ -17,6 +17,7 @@
 //! field; its sign change over θ ([`preferred_angle`]) is the angle the model's forces hold a
 //! drop at, to compare with θ_Y. `experiments/cap_work.rs` prints the whole table.
 
+use super::adhesion::AdhesionForce;
 use super::classify::{Classifier, Local, brute_force_lists};
 use super::ishii_sugii2012;
 use super::kondo2007::KondoForce;
@@ -193,6 +194,17 @@ impl CapOnPlate {
             .collect()
     }
 
+    /// Forces [γ_l l0] of the `adhesion` model (γ_l = 1) on a solid whose work of adhesion
+    /// is W_a = γ_l (1 + cos θ_Y) (eq. 28 with Young's law).
+    pub fn adhesion_forces(&self, young_deg: f64) -> Vec<Vec3> {
+        let w_a = 1.0 + young_deg.to_radians().cos();
+        let model = AdhesionForce::new(1.0, &vec![w_a; self.pos.len()], 1.0, self.classifier.re_st);
+        let (c, id): (_, Vec<u32>) = (self.cloud(), (0..self.pos.len() as u32).collect());
+        (0..self.n_fluid)
+            .map(|i| model.force(i, &self.all[i], &c, &id))
+            .collect()
+    }
+
     /// `Q / (2π a² γ_l)` of `forces` [γ_l l0] (one per liquid particle) for the spreading
     /// mode v = (x, y, −2 (z + ½)).
     pub fn spreading_work(&self, forces: &[Vec3]) -> f64 {
@@ -240,6 +252,8 @@ pub enum Model {
     Natsume,
     /// The Kondo baseline ([`CapOnPlate::kondo_forces`]).
     Kondo,
+    /// The surface-energy pair potential ([`CapOnPlate::adhesion_forces`]).
+    Adhesion,
 }
 
 /// The preferred angle of `model` on each solid angle of `youngs` [deg] (for `kondo` the
@@ -264,6 +278,7 @@ pub fn preferred_angles(
                     let f = match model {
                         Model::Natsume => c.natsume_forces(spec, y),
                         Model::Kondo => c.kondo_forces(y),
+                        Model::Adhesion => c.adhesion_forces(y),
                     };
                     (*t, c.spreading_work(&f))
                 })
