@@ -3,35 +3,9 @@
 //! against depth over the particles below the surface layer (relative to ρg), the rms
 //! deviation from that line in the mid-depth layer (% of ρgH), and the kinetic energy.
 //! `cargo run --release --example tank -- SCENARIO STEPS EVERY [key=value ...]`.
+use nureru::measure::hydrostatic_line;
 use nureru::scenario::builtin;
 use nureru::step::Simulation;
-
-/// (slope, mid-depth rms, depth H) of the line P = a + b·depth through z, p.
-fn fit(z: &[f64], p: &[f64], l0: f64) -> (f64, f64, f64) {
-    let z_top = z.iter().cloned().fold(f64::MIN, f64::max);
-    let z_bot = z.iter().cloned().fold(f64::MAX, f64::min);
-    let h = z_top - z_bot + l0;
-    let pts: Vec<(f64, f64)> = z
-        .iter()
-        .zip(p)
-        .filter(|(zi, _)| **zi < z_top - 1.5 * l0)
-        .map(|(zi, pi)| (z_top - zi, *pi))
-        .collect();
-    let n = pts.len() as f64;
-    let mx = pts.iter().map(|q| q.0).sum::<f64>() / n;
-    let my = pts.iter().map(|q| q.1).sum::<f64>() / n;
-    let sxy: f64 = pts.iter().map(|q| (q.0 - mx) * (q.1 - my)).sum();
-    let sxx: f64 = pts.iter().map(|q| (q.0 - mx).powi(2)).sum();
-    let slope = sxy / sxx;
-    let icpt = my - slope * mx;
-    let mid: Vec<f64> = pts
-        .iter()
-        .filter(|q| (q.0 - 0.5 * h).abs() < 0.5 * l0 + 1e-12)
-        .map(|q| q.1 - (icpt + slope * q.0))
-        .collect();
-    let rms = (mid.iter().map(|d| d * d).sum::<f64>() / mid.len().max(1) as f64).sqrt();
-    (slope, rms, h)
-}
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -49,7 +23,8 @@ fn main() {
         if (s + 1) % every == 0 {
             let nf = sim.particles.n_fluid();
             let z: Vec<f64> = (0..nf).map(|i| sim.particles.pos[i].z).collect();
-            let (slope, rms, h) = fit(&z, &sim.particles.press[..nf], l0);
+            let line = hydrostatic_line(&z, &sim.particles.press[..nf], l0);
+            let (slope, rms, h) = (line.slope, line.mid_rms, line.depth);
             let ke: f64 = (0..nf)
                 .map(|i| 0.5 * rho * l0.powi(3) * sim.particles.vel[i].norm_squared())
                 .sum();

@@ -232,3 +232,51 @@ pub fn contact_angles(
         volume: a.and_then(|a| contact_angle_volume_deg(pos.len() as f64 * l0.powi(3), a)),
     }
 }
+
+/// A tank's pressure against depth ([`hydrostatic_line`]).
+#[derive(Debug, Clone, Copy)]
+pub struct HydrostaticLine {
+    /// dP/d(depth) of the least-squares line [Pa/m] (ρ g for a resting column).
+    pub slope: f64,
+    /// RMS deviation from the line in the mid-depth layer [Pa].
+    pub mid_rms: f64,
+    /// Particles in the mid-depth layer.
+    pub mid_count: usize,
+    /// Column depth, top centre − bottom centre + l0 [m].
+    pub depth: f64,
+}
+
+/// Least-squares line P = a + b·depth through a liquid column's interior particles (heights
+/// `z`, pressures `p`; below the surface layer), and the RMS deviation from it of the
+/// particles in the mid-depth layer: how a tank reads against ρ g (tests/hydrostatic.rs,
+/// `experiments/tank.rs`).
+pub fn hydrostatic_line(z: &[f64], p: &[f64], l0: f64) -> HydrostaticLine {
+    let z_top = z.iter().cloned().fold(f64::MIN, f64::max);
+    let z_bot = z.iter().cloned().fold(f64::MAX, f64::min);
+    let h = z_top - z_bot + l0;
+    let pts: Vec<(f64, f64)> = z
+        .iter()
+        .zip(p)
+        .filter(|(zi, _)| **zi < z_top - 1.5 * l0)
+        .map(|(zi, pi)| (z_top - zi, *pi))
+        .collect();
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|q| q.0).sum::<f64>() / n;
+    let my = pts.iter().map(|q| q.1).sum::<f64>() / n;
+    let sxy: f64 = pts.iter().map(|q| (q.0 - mx) * (q.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|q| (q.0 - mx).powi(2)).sum();
+    let slope = sxy / sxx;
+    let icpt = my - slope * mx;
+    let mid: Vec<f64> = pts
+        .iter()
+        .filter(|q| (q.0 - 0.5 * h).abs() < 0.5 * l0 + 1e-12)
+        .map(|q| q.1 - (icpt + slope * q.0))
+        .collect();
+    let rms = (mid.iter().map(|d| d * d).sum::<f64>() / mid.len().max(1) as f64).sqrt();
+    HydrostaticLine {
+        slope,
+        mid_rms: rms,
+        mid_count: mid.len(),
+        depth: h,
+    }
+}

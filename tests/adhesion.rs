@@ -71,12 +71,10 @@ fn settled(name: &'static str) -> (f64, f64) {
     };
     *RUNS[slot].get_or_init(|| {
         let sc = drop_scenario(name);
-        let young = sc
-            .resolve_wetting()
-            .unwrap()
-            .unwrap()
-            .young_angle_deg
-            .unwrap();
+        let wetting = sc.resolve_wetting().ok().flatten();
+        let young = wetting
+            .and_then(|w| w.young_angle_deg)
+            .expect("a Young angle");
         let theta = half_angle(&settle(sc, SETTLE), |_| true);
         println!("{name}: θ/2 {theta:.1}° (Young {young:.1}°)");
         (theta, young)

@@ -1,36 +1,15 @@
 //! Hydrostatic 3-D tank (8,000 fluid particles): after settling, the pressure grows linearly
 //! with depth at slope ρg (±3 %) and the pressure noise at mid-depth is ≤ 5 % of ρgH.
 
+use nureru::measure::hydrostatic_line;
 use nureru::particles::Kind;
 use nureru::scenario::builtin;
 use nureru::step::Simulation;
 
-/// Least-squares line P = a + b·depth through interior particles (below the surface layer),
-/// and the RMS deviation from it of the particles in the mid-depth layer.
+/// The tank's hydrostatic line ([`hydrostatic_line`]) as (slope, mid rms, mid count, depth).
 fn fit(z: &[f64], p: &[f64], l0: f64) -> (f64, f64, usize, f64) {
-    let z_top = z.iter().cloned().fold(f64::MIN, f64::max);
-    let z_bot = z.iter().cloned().fold(f64::MAX, f64::min);
-    let h = z_top - z_bot + l0;
-    let pts: Vec<(f64, f64)> = z
-        .iter()
-        .zip(p)
-        .filter(|(zi, _)| **zi < z_top - 1.5 * l0)
-        .map(|(zi, pi)| (z_top - zi, *pi))
-        .collect();
-    let n = pts.len() as f64;
-    let mx = pts.iter().map(|q| q.0).sum::<f64>() / n;
-    let my = pts.iter().map(|q| q.1).sum::<f64>() / n;
-    let sxy: f64 = pts.iter().map(|q| (q.0 - mx) * (q.1 - my)).sum();
-    let sxx: f64 = pts.iter().map(|q| (q.0 - mx).powi(2)).sum();
-    let slope = sxy / sxx;
-    let icpt = my - slope * mx;
-    let mid: Vec<f64> = pts
-        .iter()
-        .filter(|q| (q.0 - 0.5 * h).abs() < 0.5 * l0 + 1e-12)
-        .map(|q| q.1 - (icpt + slope * q.0))
-        .collect();
-    let rms = (mid.iter().map(|d| d * d).sum::<f64>() / mid.len().max(1) as f64).sqrt();
-    (slope, rms, mid.len(), h)
+    let l = hydrostatic_line(z, p, l0);
+    (l.slope, l.mid_rms, l.mid_count, l.depth)
 }
 
 #[test]

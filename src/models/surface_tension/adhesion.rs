@@ -29,6 +29,7 @@
 //! - each pair force acts on both particles with opposite signs (Newton's third law): the
 //!   solid's share is [`AdhesionForce::solid_reaction`].
 
+use super::kondo2007;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
@@ -60,20 +61,17 @@ pub fn zero_virial_root(l0: f64, re: f64) -> f64 {
     num / den
 }
 
-/// Kernel `g(r) = (r − a)(r_e − r)` for r ≤ r_e, else 0 (attractive where positive).
+/// Kernel `g(r) = (r − a)(r_e − r)` for r ≤ r_e, else 0 (attractive where positive):
+/// Kondo's kernel with its zero at `a`.
 #[inline]
 pub fn g(r: f64, a: f64, re: f64) -> f64 {
-    if r <= re { (r - a) * (re - r) } else { 0.0 }
+    kondo2007::g(r, a, re)
 }
 
-/// Potential φ with dφ/dr = −g and φ(r_e) = 0: `(r − 1.5 a + 0.5 r_e)(r − r_e)² / 3`.
+/// Potential φ with dφ/dr = −g and φ(r_e) = 0 (Kondo's (L9) with its zero at `a`).
 #[inline]
 pub fn phi(r: f64, a: f64, re: f64) -> f64 {
-    if r <= re {
-        (r - 1.5 * a + 0.5 * re) * (r - re) * (r - re) / 3.0
-    } else {
-        0.0
-    }
+    kondo2007::phi(r, a, re)
 }
 
 /// Kondo's double sum (L10) for this kernel: Σ over a column above a plane of Σ φ over the
