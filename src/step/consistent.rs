@@ -12,11 +12,13 @@ use crate::pressure::tanaka_masunaga2010::NO_ROW;
 
 impl Simulation {
     /// Solve for the pressure on the non-Dirichlet liquid particles and correct the
-    /// velocities; returns (solve info, rows, kinetic energy added).
+    /// velocities, with the operator built at the positions `pos_k` (r^k); returns (solve
+    /// info, rows, kinetic energy added).
     pub(super) fn consistent_projection(
         &mut self,
         n_k: &[f64],
         dirichlet: &[bool],
+        pos_k: &[Vec3],
         dt: f64,
     ) -> (SolveInfo, usize, f64) {
         let nf = self.particles.n_fluid();
@@ -35,15 +37,7 @@ impl Simulation {
         let kappa = projection::kappa(self.radii.l0, &self.radii.grad);
         let slot_of = &self.slot_of;
         let near = |p: usize| nl.near(slot_of[p] as usize);
-        let op = Operator::build(
-            &rows,
-            nf,
-            near,
-            &self.particles.pos,
-            &self.solid_normal,
-            re,
-            kappa,
-        );
+        let op = Operator::build(&rows, nf, near, pos_k, &self.solid_normal, re, kappa);
         let pp = self.scenario.pressure.clone();
         let n0 = self.radii.nd.n0;
         let mut div = vec![0.0; rows.len()];

@@ -217,7 +217,12 @@ impl Simulation {
         st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
         if self.scenario.pressure.gradient_form == GradientForm::Consistent {
             // 5.–6. The projection solves and corrects in one (no wall rows to mark).
-            let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, dt);
+            // The projection's operator is built at r^k, where the explicit forces were
+            // evaluated (docs/departures.md): the step is then symplectic Euler for every
+            // force, and central pair forces keep the angular momentum exactly.
+            let mut pos_k = self.particles.pos.clone();
+            pos_k[..nf].copy_from_slice(&saved.0);
+            let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, &pos_k, dt);
             st.solve_ms = ms(t);
             st.record_solve(&info, nrows);
             let t = Instant::now();
