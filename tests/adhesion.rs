@@ -1,7 +1,7 @@
-//! The default wetting model `adhesion` (docs/wetting.md) on coarse drops (l0 = 0.15 mm,
-//! R = 1 mm): Newton's third law between liquid and solid, the energy it implies never
-//! growing, a plate of two materials wetted particle by particle, and angles that follow
-//! the works of adhesion.
+//! The wetting model `adhesion` (docs/wetting.md) on coarse drops (l0 = 0.15 mm, R = 1 mm,
+//! consistent core): Newton's third law between liquid and solid, the energy it implies
+//! never growing, a hydrophobic drop that ends at one angle from either side and then
+//! rests, and a plate of two materials wetted particle by particle.
 
 use nureru::measure::{contact_angle_half_deg, main_body};
 use nureru::particles::{Kind, Vec3};
@@ -12,9 +12,20 @@ use std::sync::OnceLock;
 /// Simulated time of the settling runs [s]: the coarse drops stop moving by 0.1 s.
 const SETTLE: f64 = 0.12;
 
-/// A built-in scenario as it is.
-fn drop_scenario(name: &str) -> Scenario {
-    builtin::load(name, &[]).expect("built-in scenario")
+/// A built-in scenario as it is, or with its centred hemisphere replaced by a cap of
+/// `start_deg` (160°) holding the hemisphere's 687 particles.
+fn drop_scenario(name: &str, start_deg: Option<f64>) -> Scenario {
+    let mut text = builtin::text(name).expect("built-in").to_string();
+    if let Some(theta) = start_deg {
+        let hemi = "type = \"hemisphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = 1.0e-3\n";
+        assert!(text.contains(hemi), "{name} has no centred hemisphere");
+        let cap = format!(
+            "type = \"cap\"\nbase_center = [0.0, 0.0, 0.0]\ncontact_angle_deg = {theta}\n\
+             volume = 2.28e-9\n"
+        );
+        text = text.replace(hemi, &cap);
+    }
+    Scenario::from_toml(&text, name).expect("valid scenario")
 }
 
 /// Top wall-layer height of a simulation.
@@ -26,15 +37,19 @@ fn wall_top(sim: &Simulation) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// Run `sc` for `time` seconds.
-fn settle(sc: Scenario, time: f64) -> Simulation {
+/// Run `sc` for `time` seconds; also returns the kinetic energy at `mark` seconds [J].
+fn settle(sc: Scenario, time: f64, mark: f64) -> (Simulation, f64) {
     let mut sim = Simulation::new(sc).expect("builds");
+    let mut at_mark = f64::NAN;
     while sim.time < time - 1e-12 {
         if let Err(e) = sim.step() {
             panic!("step {}: {e}", sim.steps);
         }
+        if at_mark.is_nan() && sim.time >= mark - 1e-12 {
+            at_mark = sim.kinetic_energy();
+        }
     }
-    sim
+    (sim, at_mark)
 }
 
 /// θ/2 angle (the runs' measurement, docs/method.md §13, on the largest connected body)
@@ -60,24 +75,44 @@ fn half_angle(sim: &Simulation, keep: impl Fn(&Vec3) -> bool) -> f64 {
     contact_angle_half_deg(&body, wall_top(sim), l0).expect("a drop")
 }
 
-/// The settled θ/2 angle of a built-in single-drop scenario started from its hemisphere,
-/// and its Young angle; each run once per test binary.
-fn settled(name: &'static str) -> (f64, f64) {
-    static RUNS: [OnceLock<(f64, f64)>; 2] = [const { OnceLock::new() }; 2];
-    let slot = match name {
-        "adhesion-glass-coarse" => 0,
-        "adhesion-paraffin-coarse" => 1,
+/// What a settling run found.
+#[derive(Debug, Clone, Copy)]
+struct Settled {
+    /// θ/2 at [`SETTLE`] [deg].
+    theta: f64,
+    /// The solid's Young angle [deg].
+    young: f64,
+    /// Kinetic energy at 0.03 s, once the start's transient has passed, and at the end [J].
+    kinetic: (f64, f64),
+}
+
+/// A built-in single-drop scenario run to [`SETTLE`] from its hemisphere or from a cap of
+/// `start_deg`; each run once per test binary.
+fn settled(name: &'static str, start_deg: Option<f64>) -> Settled {
+    static RUNS: [OnceLock<Settled>; 3] = [const { OnceLock::new() }; 3];
+    let slot = match (name, start_deg) {
+        ("adhesion-glass-coarse", None) => 0,
+        ("adhesion-paraffin-coarse", None) => 1,
+        ("adhesion-paraffin-coarse", Some(_)) => 2,
         _ => panic!("no slot for {name}"),
     };
     *RUNS[slot].get_or_init(|| {
-        let sc = drop_scenario(name);
+        let sc = drop_scenario(name, start_deg);
         let wetting = sc.resolve_wetting().ok().flatten();
         let young = wetting
             .and_then(|w| w.young_angle_deg)
             .expect("a Young angle");
-        let theta = half_angle(&settle(sc, SETTLE), |_| true);
-        println!("{name}: θ/2 {theta:.1}° (Young {young:.1}°)");
-        (theta, young)
+        let (sim, early) = settle(sc, SETTLE, 0.03);
+        let theta = half_angle(&sim, |_| true);
+        let kinetic = (early, sim.kinetic_energy());
+        println!(
+            "{name} from {start_deg:?}: θ/2 {theta:.1}° (Young {young:.1}°), kinetic {kinetic:?} J"
+        );
+        Settled {
+            theta,
+            young,
+            kinetic,
+        }
     })
 }
 
@@ -86,7 +121,11 @@ fn settled(name: &'static str) -> (f64, f64) {
 /// to round-off, on a drop that has moved off its lattice (200 steps).
 #[test]
 fn liquid_and_solid_forces_are_equal_and_opposite() {
-    let mut sim = settle(drop_scenario("adhesion-glass-coarse"), 200.0 * 1.5e-5);
+    let (mut sim, _) = settle(
+        drop_scenario("adhesion-glass-coarse", None),
+        200.0 * 1.5e-5,
+        0.0,
+    );
     sim.search_neighbours();
     let ctx = sim.surface_context();
     let nf = sim.particles.n_fluid();
@@ -116,7 +155,7 @@ fn liquid_and_solid_forces_are_equal_and_opposite() {
 #[test]
 fn total_energy_never_grows() {
     use nureru::run::{self, RunOptions};
-    let sc = drop_scenario("adhesion-glass-coarse");
+    let sc = drop_scenario("adhesion-glass-coarse", None);
     let mut fresh = Simulation::new(sc.clone()).unwrap();
     fresh.search_neighbours();
     let s0 = fresh.surface_energy().expect("adhesion implies an energy");
@@ -163,26 +202,59 @@ fn total_energy_never_grows() {
 
 /// Each solid particle wets by its own material: on a plate of glass (x < 0) and adjusted
 /// paraffin (x ≥ 0), a drop on each half settles within ±5° of the same drop on a plate of
-/// that material alone (the angle the model gives that solid; measured 1.0° and 3.8° apart),
-/// and the two halves' angles lie far apart.
+/// that material alone (the angle the model gives that solid; measured 0.9° and 0.6° apart),
+/// and the two halves' angles lie 95° apart.
 #[test]
 fn a_two_material_plate_gives_each_half_its_angle() {
-    let sim = settle(builtin::load("two-materials-coarse", &[]).unwrap(), SETTLE);
+    let (sim, _) = settle(
+        builtin::load("two-materials-coarse", &[]).unwrap(),
+        SETTLE,
+        0.0,
+    );
     let on_glass = half_angle(&sim, |x| x.x < 0.0);
     let on_paraffin = half_angle(&sim, |x| x.x >= 0.0);
-    let (glass, glass_young) = settled("adhesion-glass-coarse");
-    let (paraffin, paraffin_young) = settled("adhesion-paraffin-coarse");
+    let glass = settled("adhesion-glass-coarse", None);
+    let paraffin = settled("adhesion-paraffin-coarse", None);
     println!(
-        "two materials: glass half {on_glass:.1}° (alone {glass:.1}°, Young {glass_young:.1}°), \
-         paraffin half {on_paraffin:.1}° (alone {paraffin:.1}°, Young {paraffin_young:.1}°)"
+        "two materials: glass half {on_glass:.1}° (alone {:.1}°, Young {:.1}°), paraffin half \
+         {on_paraffin:.1}° (alone {:.1}°, Young {:.1}°)",
+        glass.theta, glass.young, paraffin.theta, paraffin.young
     );
+    for (half, alone, what) in [
+        (on_glass, glass, "glass"),
+        (on_paraffin, paraffin, "paraffin"),
+    ] {
+        assert!(
+            (half - alone.theta).abs() <= 5.0,
+            "{what} half {half:.1}° vs {:.1}° alone",
+            alone.theta
+        );
+    }
+    assert!(on_paraffin - on_glass > 70.0);
+}
+
+/// A hydrophobic drop (adjusted paraffin, Young 130°) ends at one angle whether its contact
+/// line recedes (from the hemisphere) or advances (from a 160° cap): within 3° (measured
+/// 135.9° and 134.4°). And it then rests: its kinetic energy at 0.12 s is no more than at
+/// 0.03 s. (With the projection's operator built at r* instead of r^k the resting drop
+/// spun up about the vertical from 0.07 s on, its kinetic energy doubling every 5 ms, and
+/// fell to 80°: docs/resting-drop.md.)
+#[test]
+fn a_hydrophobic_drop_ends_at_one_angle_and_rests() {
+    let receding = settled("adhesion-paraffin-coarse", None);
+    let advancing = settled("adhesion-paraffin-coarse", Some(160.0));
     assert!(
-        (on_glass - glass).abs() <= 5.0,
-        "glass half {on_glass:.1}° vs {glass:.1}°"
+        (receding.theta - advancing.theta).abs() <= 3.0,
+        "{:.1}° from the hemisphere, {:.1}° from a 160° cap (Young {:.1}°)",
+        receding.theta,
+        advancing.theta,
+        receding.young
     );
-    assert!(
-        (on_paraffin - paraffin).abs() <= 5.0,
-        "paraffin half {on_paraffin:.1}° vs {paraffin:.1}°"
-    );
-    assert!(on_paraffin - on_glass > 40.0);
+    for run in [receding, advancing] {
+        let (early, end) = run.kinetic;
+        assert!(
+            end <= early,
+            "kinetic energy {early:.2e} J at 0.03 s, {end:.2e} J at the end"
+        );
+    }
 }
