@@ -258,3 +258,29 @@ fn a_hydrophobic_drop_ends_at_one_angle_and_rests() {
         );
     }
 }
+
+/// A second liquid with its own Kitazaki–Hata components: a coarse diiodomethane drop
+/// (γ_l 50.8 mN/m, nearly dispersive) on adjusted paraffin, without gravity (its Bond number
+/// at R = 1 mm is 0.64, which would flatten the cap the θ/2 method assumes), settles within
+/// ±5° of its Young angle of 110.6° (measured 114.8° at the equilibrium stop).
+#[test]
+fn a_diiodomethane_drop_reaches_its_young_angle() {
+    let set = [
+        "fluid.material=\"diiodomethane\"".to_string(),
+        "numerics.gravity=[0.0, 0.0, 0.0]".to_string(),
+    ];
+    let sc = builtin::load("adhesion-paraffin-coarse", &set).unwrap();
+    let young = sc
+        .resolve_wetting()
+        .ok()
+        .flatten()
+        .and_then(|w| w.young_angle_deg)
+        .expect("a Young angle");
+    let (sim, _) = settle(sc, SETTLE, 0.0);
+    let theta = half_angle(&sim, |_| true);
+    println!("diiodomethane on adjusted paraffin: θ/2 {theta:.1}° (Young {young:.1}°)");
+    assert!(
+        (theta - young).abs() <= 5.0,
+        "θ/2 {theta:.1}° vs Young {young:.1}°"
+    );
+}

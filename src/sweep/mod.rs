@@ -34,7 +34,7 @@ pub struct SweepArgs {
         default_value = "30,40,50,60,70,80,90,100,110,120,130,140,150"
     )]
     pub angles: Vec<f64>,
-    /// Models, comma-separated (natsume, kondo).
+    /// Models, comma-separated (natsume, kondo, adhesion).
     #[arg(long, value_delimiter = ',', default_value = "natsume,kondo")]
     pub models: Vec<String>,
     /// Runs at the same time (they share the thread pool).
