@@ -417,3 +417,33 @@ fn every_builtin_scenario_passes_its_geometry_and_dt_checks() {
         }
     }
 }
+
+/// A plate's `material` (the `adhesion` model's per-solid wetting) names its key and line
+/// when the solid is unknown, and when the chosen model does not wet by material.
+#[test]
+fn a_plate_material_error_names_its_key_and_line() {
+    let with = |model: &str, material: &str| {
+        BASE.replace("steps = 1\n", "steps = 1\n\n[wetting]\n")
+            .replace("[wetting]\n", &format!("[wetting]\nmodel = \"{model}\"\n"))
+            .replace(
+                "count = [10, 10]\n",
+                &format!("count = [10, 10]\nmaterial = \"{material}\"\n"),
+            )
+    };
+    let text = with("adhesion", "glas");
+    let e = parse_err(&text);
+    assert_names(
+        &e,
+        "geometry[1].material",
+        line_of(&text, "material = \"glas\"", 1),
+    );
+    assert!(e.to_string().contains("unknown solid `glas`"), "{e}");
+    let text = with("kondo", "glass");
+    let e = parse_err(&text);
+    assert_names(
+        &e,
+        "geometry[1].material",
+        line_of(&text, "material = \"glass\"", 1),
+    );
+    assert!(e.to_string().contains("only the `adhesion`"), "{e}");
+}
