@@ -422,28 +422,23 @@ fn every_builtin_scenario_passes_its_geometry_and_dt_checks() {
 /// when the solid is unknown, and when the chosen model does not wet by material.
 #[test]
 fn a_plate_material_error_names_its_key_and_line() {
-    let with = |model: &str, material: &str| {
-        BASE.replace("steps = 1\n", "steps = 1\n\n[wetting]\n")
-            .replace("[wetting]\n", &format!("[wetting]\nmodel = \"{model}\"\n"))
+    let cases = [
+        ("adhesion", "glas", "unknown solid `glas`"),
+        ("kondo", "glass", "only the `adhesion`"),
+    ];
+    for (model, material, says) in cases {
+        let text = BASE
+            .replace(
+                "steps = 1\n",
+                &format!("steps = 1\n\n[wetting]\nmodel = \"{model}\"\n"),
+            )
             .replace(
                 "count = [10, 10]\n",
                 &format!("count = [10, 10]\nmaterial = \"{material}\"\n"),
-            )
-    };
-    let text = with("adhesion", "glas");
-    let e = parse_err(&text);
-    assert_names(
-        &e,
-        "geometry[1].material",
-        line_of(&text, "material = \"glas\"", 1),
-    );
-    assert!(e.to_string().contains("unknown solid `glas`"), "{e}");
-    let text = with("kondo", "glass");
-    let e = parse_err(&text);
-    assert_names(
-        &e,
-        "geometry[1].material",
-        line_of(&text, "material = \"glass\"", 1),
-    );
-    assert!(e.to_string().contains("only the `adhesion`"), "{e}");
+            );
+        let e = parse_err(&text);
+        let line = line_of(&text, &format!("material = \"{material}\""), 1);
+        assert_names(&e, "geometry[1].material", line);
+        assert!(e.to_string().contains(says), "{e}");
+    }
 }
