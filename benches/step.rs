@@ -96,6 +96,7 @@ fn bench_wetting(c: &mut Criterion) {
     // baseline of `numerics.neighbour_skin`.
     for (label, model, skin) in [
         ("kondo", "kondo", "0.4"),
+        ("adhesion", "adhesion", "0.4"),
         ("natsume", "natsume", "0.4"),
         ("natsume-skin0", "natsume", "0"),
     ] {
