@@ -28,6 +28,14 @@ fn drop_scenario(name: &str, start_deg: Option<f64>) -> Scenario {
     Scenario::from_toml(&text, name).expect("valid scenario")
 }
 
+/// The Young angle of a scenario's solid [deg].
+fn young_angle(sc: &Scenario) -> f64 {
+    let wetting = sc.resolve_wetting().ok().flatten();
+    wetting
+        .and_then(|w| w.young_angle_deg)
+        .expect("a Young angle")
+}
+
 /// Top wall-layer height of a simulation.
 fn wall_top(sim: &Simulation) -> f64 {
     let p = &sim.particles;
@@ -98,10 +106,7 @@ fn settled(name: &'static str, start_deg: Option<f64>) -> Settled {
     };
     *RUNS[slot].get_or_init(|| {
         let sc = drop_scenario(name, start_deg);
-        let wetting = sc.resolve_wetting().ok().flatten();
-        let young = wetting
-            .and_then(|w| w.young_angle_deg)
-            .expect("a Young angle");
+        let young = young_angle(&sc);
         let (sim, early) = settle(sc, SETTLE, 0.03);
         let theta = half_angle(&sim, |_| true);
         let kinetic = (early, sim.kinetic_energy());
@@ -270,12 +275,7 @@ fn a_diiodomethane_drop_reaches_its_young_angle() {
         "numerics.gravity=[0.0, 0.0, 0.0]".to_string(),
     ];
     let sc = builtin::load("adhesion-paraffin-coarse", &set).unwrap();
-    let young = sc
-        .resolve_wetting()
-        .ok()
-        .flatten()
-        .and_then(|w| w.young_angle_deg)
-        .expect("a Young angle");
+    let young = young_angle(&sc);
     let (sim, _) = settle(sc, SETTLE, 0.0);
     let theta = half_angle(&sim, |_| true);
     println!("diiodomethane on adjusted paraffin: θ/2 {theta:.1}° (Young {young:.1}°)");

@@ -245,23 +245,38 @@ impl Scenario {
                 )),
             };
         };
-        let key = format!("geometry[{gi}].material");
-        let solid = self.surface_energy(name).ok_or_else(|| {
+        let solid = self.named_solid(name, &format!("geometry[{gi}].material"))?;
+        let (gamma_s, gamma_sl) = self.solid_energies(&solid)?;
+        Ok(gamma_l + gamma_s - gamma_sl)
+    }
+
+    /// The solid `name` (a `[materials.*]` with `surface_energy` or a library solid); the
+    /// error names `key`.
+    fn named_solid(&self, name: &str, key: &str) -> Check<SurfaceEnergy> {
+        self.surface_energy(name).ok_or_else(|| {
             (
-                key.clone(),
+                key.to_string(),
                 format!(
-                    "unknown solid `{name}`: define [materials.{name}] with surface_energy, \
-                     or use a library solid (nureru materials)"
+                    "unknown solid `{name}`: define [materials.{name}] with surface_energy = \
+                     [dispersion, dipole, hydrogen] in N/m, or use a library solid (nureru materials)"
                 ),
             )
-        })?;
-        let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
-            (
-                format!("materials.{}.surface_energy", self.fluid.material),
-                "γ_sl (eq. 40) needs the liquid's Kitazaki–Hata components".into(),
-            )
-        })?;
-        Ok(gamma_l + solid.total() * 1e-3 - kh::gamma_sl(&solid, &liquid) * 1e-3)
+        })
+    }
+
+    /// γ_s and γ_sl [N/m] of `solid` against the liquid (eq. 40 with the liquid's
+    /// Kitazaki–Hata components; γ_l itself is the liquid's `surface_tension`).
+    fn solid_energies(&self, solid: &SurfaceEnergy) -> Check<(f64, f64)> {
+        let liquid =
+            self.liquid_energy("γ_sl (eq. 40) needs the liquid's Kitazaki–Hata components")?;
+        Ok((solid.total() * 1e-3, kh::gamma_sl(solid, &liquid) * 1e-3))
+    }
+
+    /// The liquid's Kitazaki–Hata components; the error (`why`) names its key.
+    fn liquid_energy(&self, why: &str) -> Check<SurfaceEnergy> {
+        let key = || format!("materials.{}.surface_energy", self.fluid.material);
+        self.surface_energy(&self.fluid.material)
+            .ok_or_else(|| (key(), why.into()))
     }
 
     /// Resolve the wetting energies (None for `model = "none"`); errors name the key.
@@ -271,7 +286,6 @@ impl Scenario {
             return Ok(None);
         }
         let gamma_l = self.liquid().surface_tension;
-        let liquid_key = format!("materials.{}.surface_energy", self.fluid.material);
         let solid = match (&w.solid, w.young_angle_deg) {
             (Some(_), Some(_)) => {
                 return Err((
@@ -279,15 +293,7 @@ impl Scenario {
                     "give either `solid` or `young_angle_deg`, not both".into(),
                 ));
             }
-            (Some(name), None) => Some(self.surface_energy(name).ok_or_else(|| {
-                (
-                    "wetting.solid".into(),
-                    format!(
-                        "unknown solid `{name}`: define [materials.{name}] with surface_energy = \
-                         [dispersion, dipole, hydrogen] in N/m, or use a library solid (nureru materials)"
-                    ),
-                )
-            })?),
+            (Some(name), None) => Some(self.named_solid(name, "wetting.solid")?),
             (None, Some(theta)) => {
                 if !(theta > 0.0 && theta < 180.0) {
                     return Err((
@@ -295,11 +301,11 @@ impl Scenario {
                         format!("must be in (0, 180) degrees, got {theta}"),
                     ));
                 }
-                let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
-                    (liquid_key.clone(), "the synthetic solid needs the liquid's components".into())
-                })?;
+                let liquid =
+                    self.liquid_energy("the synthetic solid needs the liquid's components")?;
                 if liquid.dispersion <= 0.0 {
-                    return Err((liquid_key.clone(), "needs a dispersion component > 0".into()));
+                    let key = format!("materials.{}.surface_energy", self.fluid.material);
+                    return Err((key, "needs a dispersion component > 0".into()));
                 }
                 Some(kh::synthetic_dispersive_solid(theta, &liquid))
             }
@@ -307,17 +313,9 @@ impl Scenario {
         };
         let (gamma_s, gamma_sl, young) = match solid {
             Some(s) => {
-                let liquid = self.surface_energy(&self.fluid.material).ok_or_else(|| {
-                    (
-                        liquid_key.clone(),
-                        "γ_sl (eq. 40) needs the liquid's Kitazaki–Hata components".into(),
-                    )
-                })?;
-                // γ_s − γ_sl is taken from eq. (40) with the liquid's components; γ_l itself
-                // is the liquid's `surface_tension`.
-                let gsl = kh::gamma_sl(&s, &liquid) * 1e-3;
-                let theta = kh::Wetting::from_cos((s.total() * 1e-3 - gsl) / gamma_l).theta_deg();
-                (s.total() * 1e-3, gsl, theta)
+                let (gs, gsl) = self.solid_energies(&s)?;
+                let theta = kh::Wetting::from_cos((gs - gsl) / gamma_l).theta_deg();
+                (gs, gsl, theta)
             }
             None => (f64::NAN, f64::NAN, None),
         };
@@ -419,7 +417,9 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
         ));
     }
     for (gi, g) in sc.geometry.iter().enumerate() {
-        if g.material().is_some() && w.model != "adhesion" {
+        if w.model == "adhesion" {
+            sc.work_of_adhesion(gi)?;
+        } else if g.material().is_some() {
             return Err((
                 format!("geometry[{gi}].material"),
                 format!(
@@ -494,11 +494,5 @@ pub fn validate(sc: &Scenario, r_max: f64) -> Check<()> {
             "the wetting model needs the liquid's surface tension > 0 [N/m]".into(),
         ));
     }
-    sc.resolve_wetting()?;
-    if w.model == "adhesion" {
-        for gi in 0..sc.geometry.len() {
-            sc.work_of_adhesion(gi)?;
-        }
-    }
-    Ok(())
+    sc.resolve_wetting().map(|_| ())
 }

@@ -24,28 +24,11 @@
 //! on the plate), and a contrast calibration K (below K = 1 a hydrophilic solid out-binds the
 //! liquid itself).
 
-use super::kondo2007::{PotentialConstants, g, phi};
+use super::kondo2007::{PotentialConstants, g, lattice, pair_force, phi};
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
 use rayon::prelude::*;
-
-/// Lattice points `l0·(i, j, k)` within `re` of the origin (self excluded), as distances.
-fn lattice_distances(l0: f64, re: f64) -> Vec<f64> {
-    let n = (re / l0).ceil() as i64 + 1;
-    let mut out = Vec::new();
-    for k in -n..=n {
-        for j in -n..=n {
-            for i in -n..=n {
-                let r = ((i * i + j * j + k * k) as f64).sqrt() * l0;
-                if r > 0.0 && r <= re {
-                    out.push(r);
-                }
-            }
-        }
-    }
-    out
-}
 
 /// The pair-potential wetting model with one coefficient per solid particle.
 #[derive(Debug, Clone)]
@@ -68,9 +51,9 @@ impl AdhesionForce {
     /// `w_a_by_id[id]` [N/m] of every particle (liquid entries are ignored).
     pub fn new(gamma_l: f64, w_a_by_id: &[f64], l0: f64, re: f64) -> Self {
         let c_ll = PotentialConstants::compute(l0, re).kondo_c_ll(gamma_l, l0);
-        let phi_bulk = lattice_distances(l0, re)
+        let phi_bulk = lattice(l0, re, |_, _, _| true)
             .iter()
-            .map(|&r| phi(r, l0, re))
+            .map(|p| phi(p.norm(), l0, re))
             .sum();
         Self {
             c_ll,
@@ -97,14 +80,9 @@ impl AdhesionForce {
 
     /// Force [N] on liquid particle i from its neighbours `nbrs` (any kind).
     pub fn force(&self, i: usize, nbrs: &[u32], c: &Cloud, id: &[u32]) -> Vec3 {
-        let mut f = Vec3::zeros();
-        for &j in nbrs {
-            let j = j as usize;
-            let r = c.pos[j] - c.pos[i];
-            let d = r.norm();
-            f += r * (self.coefficient(j, c, id) * g(d, self.l0, self.re) / d);
-        }
-        f
+        pair_force(i, nbrs, c.pos, self.l0, self.re, |j| {
+            self.coefficient(j, c, id)
+        })
     }
 
     /// The surface energy the potential implies [J], relative to the same particles in the

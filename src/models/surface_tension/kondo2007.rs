@@ -24,7 +24,7 @@ pub fn phi(r: f64, l0: f64, re: f64) -> f64 {
 }
 
 /// Lattice points `l0·(i, j, k)` within `re` of the origin, self excluded, kept by `keep`.
-fn lattice(l0: f64, re: f64, keep: impl Fn(i64, i64, i64) -> bool) -> Vec<Vec3> {
+pub(crate) fn lattice(l0: f64, re: f64, keep: impl Fn(i64, i64, i64) -> bool) -> Vec<Vec3> {
     let n = (re / l0).ceil() as i64 + 1;
     let mut out = Vec::new();
     for k in -n..=n {
@@ -153,20 +153,31 @@ impl KondoForce {
 
     /// Force [N] on liquid particle i from its neighbours `nbrs` (any kind).
     pub fn force(&self, i: usize, nbrs: &[u32], c: &crate::operators::Cloud) -> Vec3 {
-        let mut f = Vec3::zeros();
-        for &j in nbrs {
-            let j = j as usize;
-            let r = c.pos[j] - c.pos[i];
-            let d = r.norm();
-            let k = if c.kind[j] == crate::particles::Kind::Fluid {
-                self.c_ll
-            } else {
-                self.c_sl
-            };
-            f += r * (k * g(d, self.l0, self.re) / d);
-        }
-        f
+        let liquid = |j: usize| c.kind[j] == crate::particles::Kind::Fluid;
+        pair_force(i, nbrs, c.pos, self.l0, self.re, |j| {
+            if liquid(j) { self.c_ll } else { self.c_sl }
+        })
     }
+}
+
+/// `Σ_j C_j g(r_ij) e_ij` [N] on particle i over `nbrs` (eqs. 7–8 with (I4)), with the
+/// coefficient `coefficient(j)` [N/m²] of each pair.
+pub fn pair_force(
+    i: usize,
+    nbrs: &[u32],
+    pos: &[Vec3],
+    l0: f64,
+    re: f64,
+    coefficient: impl Fn(usize) -> f64,
+) -> Vec3 {
+    let mut f = Vec3::zeros();
+    for &j in nbrs {
+        let j = j as usize;
+        let r = pos[j] - pos[i];
+        let d = r.norm();
+        f += r * (coefficient(j) * g(d, l0, re) / d);
+    }
+    f
 }
 
 impl crate::models::SurfaceForce for KondoForce {
