@@ -17,6 +17,10 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Worker threads for the parallel phases (default: one per core, or RAYON_NUM_THREADS);
+    /// results with the default solver are bit-identical for any N.
+    #[arg(long, global = true, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 #[derive(Subcommand)]
@@ -163,9 +167,14 @@ fn main() -> ExitCode {
     // The command runs on a worker of the thread pool rather than on the main thread: each
     // parallel pass of a step then starts where the previous one ended, with one pool thread
     // to wake instead of two, and the main thread does not sleep and wake around every pass.
-    let pool = rayon::ThreadPoolBuilder::new().stack_size(8 << 20).build();
+    let mut pool = rayon::ThreadPoolBuilder::new().stack_size(8 << 20);
+    if let Some(n) = cli.threads {
+        pool = pool.num_threads(n.into());
+    }
+    let pool = pool.build();
     let outcome = match pool {
         Ok(pool) => pool.install(|| dispatch(cli)),
+        Err(e) if cli.threads.is_some() => Err(anyhow::anyhow!("--threads: {e}")),
         Err(_) => dispatch(cli),
     };
     match outcome {

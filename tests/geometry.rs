@@ -330,6 +330,18 @@ fn dam_break_tank_walls_are_one_spacing_from_the_fluid() {
     );
 }
 
+/// `dam-break-3d` has the reference code's 3-D layout: 9,826 fluid and 37,676 solid particles.
+#[test]
+fn dam_break_3d_has_the_reference_layout() {
+    let sim = builtin_sim("dam-break-3d");
+    assert_eq!(sim.particles.n_fluid(), 17 * 17 * 34);
+    // Inner space 67 × 17 × 41 lattice points, open top, 2 wall + 2 dummy layers.
+    let (walls, dummies) = tank_counts([67, 17, 41], 2, 2, false);
+    assert_eq!(walls + dummies, 37_676);
+    assert_eq!(sim.particles.count(Kind::Wall), walls);
+    assert_eq!(sim.particles.count(Kind::Dummy), dummies);
+}
+
 #[test]
 fn closed_tank_has_a_lid() {
     let text = r#"name = "closed"

@@ -25,6 +25,10 @@ pub const SCENARIOS: &[(&str, &str)] = &[
     ),
     ("dam-break", include_str!("../../scenarios/dam-break.toml")),
     (
+        "dam-break-3d",
+        include_str!("../../scenarios/dam-break-3d.toml"),
+    ),
+    (
         "droplet-paper",
         include_str!("../../scenarios/droplet-paper.toml"),
     ),
