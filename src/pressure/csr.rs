@@ -30,6 +30,32 @@ impl Csr {
     pub fn nnz(&self) -> usize {
         self.val.len()
     }
+    /// Join row blocks built apart (each: row lengths, columns, values), in order; the
+    /// entries are copied block by block in parallel.
+    pub fn from_blocks(blocks: &[(Vec<u32>, Vec<u32>, Vec<f64>)]) -> Self {
+        let n: usize = blocks.iter().map(|b| b.0.len()).sum();
+        let nnz: usize = blocks.iter().map(|b| b.1.len()).sum();
+        let mut row_ptr = Vec::with_capacity(n + 1);
+        row_ptr.push(0);
+        for &l in blocks.iter().flat_map(|b| &b.0) {
+            row_ptr.push(row_ptr[row_ptr.len() - 1] + l);
+        }
+        let (mut col, mut val) = (vec![0u32; nnz], vec![0.0; nnz]);
+        let (mut cs, mut vs) = (col.as_mut_slice(), val.as_mut_slice());
+        let mut dest = Vec::with_capacity(blocks.len());
+        for b in blocks {
+            let (c, c_rest) = cs.split_at_mut(b.1.len());
+            let (v, v_rest) = vs.split_at_mut(b.2.len());
+            dest.push((c, v));
+            (cs, vs) = (c_rest, v_rest);
+        }
+        dest.into_par_iter().zip(blocks).for_each(|((c, v), b)| {
+            c.copy_from_slice(&b.1);
+            v.copy_from_slice(&b.2);
+        });
+        Csr { row_ptr, col, val }
+    }
+
     /// Build from per-row (column, value) lists.
     pub fn from_rows(rows: &[Vec<(u32, f64)>]) -> Self {
         let mut m = Csr {
@@ -105,5 +131,41 @@ impl Csr {
                     *yr = self.row_dot(c * crate::reduce::CHUNK + k, x);
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Blocks joined in parallel give the matrix the rows give one by one, entry for entry.
+    #[test]
+    fn blocks_join_to_the_same_matrix_as_rows() {
+        let rows: Vec<Vec<(u32, f64)>> = (0..1000u32)
+            .map(|r| {
+                (0..(r % 7))
+                    .map(|k| ((r * 31 + k * 17) % 1000, r as f64 - 0.5 * k as f64))
+                    .collect()
+            })
+            .collect();
+        let blocks: Vec<(Vec<u32>, Vec<u32>, Vec<f64>)> = rows
+            .chunks(64)
+            .map(|chunk| {
+                let lens = chunk.iter().map(|r| r.len() as u32).collect();
+                let cols = chunk.iter().flatten().map(|e| e.0).collect();
+                let vals = chunk.iter().flatten().map(|e| e.1).collect();
+                (lens, cols, vals)
+            })
+            .collect();
+        let (a, b) = (Csr::from_rows(&rows), Csr::from_blocks(&blocks));
+        assert_eq!(a.n(), 1000);
+        assert!(a.nnz() > 2500, "{} entries", a.nnz());
+        assert_eq!((&a.row_ptr, &a.col), (&b.row_ptr, &b.col));
+        assert!(
+            a.val
+                .iter()
+                .zip(&b.val)
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        );
     }
 }

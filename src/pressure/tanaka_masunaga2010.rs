@@ -115,22 +115,8 @@ pub fn assemble<'a>(
             (lens, cols, vals, rhs)
         })
         .collect();
-    let nnz = parts.iter().map(|p| p.1.len()).sum();
-    let mut a = Csr {
-        row_ptr: Vec::with_capacity(rows.len() + 1),
-        col: Vec::with_capacity(nnz),
-        val: Vec::with_capacity(nnz),
-    };
-    a.row_ptr.push(0);
-    let mut b = Vec::with_capacity(rows.len());
-    for (lens, cols, vals, rhs) in parts {
-        for l in lens {
-            let last = *a.row_ptr.last().unwrap_or(&0);
-            a.row_ptr.push(last + l);
-        }
-        a.col.extend_from_slice(&cols);
-        a.val.extend_from_slice(&vals);
-        b.extend_from_slice(&rhs);
-    }
+    let b = parts.iter().flat_map(|p| &p.3).copied().collect();
+    let blocks: Vec<_> = parts.into_iter().map(|(l, c, v, _)| (l, c, v)).collect();
+    let a = Csr::from_blocks(&blocks);
     (a, b)
 }

@@ -45,10 +45,10 @@ impl Simulation {
     pub(super) fn mark_pressure_walls(&mut self, dirichlet: &[bool]) {
         let mut pk = std::mem::take(&mut self.pressure_kind);
         pk.clear();
-        pk.extend(
+        pk.par_extend(
             self.particles
                 .kind
-                .iter()
+                .par_iter()
                 .map(|&k| if k == Kind::Wall { Kind::Dummy } else { k }),
         );
         for (s, &i) in self.nl.query.iter().enumerate() {
