@@ -90,6 +90,12 @@ pub struct Bins {
 }
 
 impl Bins {
+    /// Heap bytes the bins hold.
+    pub fn heap_bytes(&self) -> usize {
+        4 * (self.start.capacity() + self.items.capacity())
+            + std::mem::size_of::<Vec3>() * self.pos.capacity()
+    }
+
     /// Bin particles `indices` (all inside the grid). Order inside a cell follows `indices`.
     pub fn build(
         grid: &CellGrid,
@@ -170,6 +176,14 @@ pub struct NeighborLists {
 }
 
 impl NeighborLists {
+    /// Heap bytes the lists hold (capacities, not lengths).
+    pub fn heap_bytes(&self) -> usize {
+        4 * (self.query.capacity()
+            + self.start.capacity()
+            + self.near_end.capacity()
+            + self.j.capacity())
+    }
+
     /// Neighbours of query slot `q` with r < r_near.
     #[inline]
     pub fn near(&self, q: usize) -> &[u32] {

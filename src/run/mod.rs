@@ -324,6 +324,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     summary.ppe_rows_mean = rows_sum / n;
     summary.neighbour_searches = searches;
     summary.peak_memory_mb = io::memory::peak_memory_mb();
+    summary.memory_mb = memory_report(&sim.memory_use(), sim.particles.len());
     summary.particles.fluid_final = sim.particles.n_fluid();
     summary.particles.removed = sim.removed;
     // `explicit_surface_model` is the part of `explicit` spent in the wetting model.
@@ -380,6 +381,28 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     }
     written?;
     Ok(RunOutcome { dir, summary })
+}
+
+/// The parts of [`crate::step::MemoryUse`] in MB, their total, and the total per particle
+/// in bytes.
+fn memory_report(m: &crate::step::MemoryUse, particles: usize) -> BTreeMap<String, f64> {
+    let mb = |b: usize| b as f64 / 1048576.0;
+    let mut out: BTreeMap<String, f64> = [
+        ("particles", m.particles),
+        ("neighbour_lists", m.neighbour_lists),
+        ("verlet_candidates", m.verlet_candidates),
+        ("wall_lists", m.wall_lists),
+        ("ppe_matrix", m.ppe_matrix),
+        ("total", m.total()),
+    ]
+    .into_iter()
+    .map(|(k, b)| (k.to_string(), mb(b)))
+    .collect();
+    out.insert(
+        "bytes_per_particle".into(),
+        m.total() as f64 / particles.max(1) as f64,
+    );
+    out
 }
 
 /// summary.json at the start of a run: status `running`, the particle counts, the limits.

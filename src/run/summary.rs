@@ -77,6 +77,11 @@ pub struct Summary {
     pub phase_ms_per_step: BTreeMap<String, f64>,
     /// Peak resident memory [MB].
     pub peak_memory_mb: Option<f64>,
+    /// Heap memory of the simulation's largest parts at the end [MB] (particles,
+    /// neighbour_lists, verlet_candidates, wall_lists, ppe_matrix, total) and `total` per
+    /// particle [bytes] as `bytes_per_particle`.
+    #[serde(default)]
+    pub memory_mb: BTreeMap<String, f64>,
     /// PCG iterations per step.
     pub ppe_iterations: Stat,
     /// Mean number of PPE unknowns.

@@ -23,7 +23,7 @@ mod neighbours;
 mod pressure;
 mod stats;
 use neighbours::Candidates;
-pub use stats::{PpeInputs, PpeSystem, SimError, StepStats};
+pub use stats::{MemoryUse, PpeInputs, PpeSystem, SimError, StepStats};
 
 /// A running simulation.
 pub struct Simulation {

@@ -143,6 +143,11 @@ pub(super) struct StaticLists {
 }
 
 impl StaticLists {
+    /// Heap bytes of the walls' static lists.
+    pub(super) fn heap_bytes(&self) -> usize {
+        self.lists.heap_bytes() + 4 * self.slot.capacity()
+    }
+
     /// List the walls of `walls` not listed yet (solids are static, so once is enough).
     fn add(
         &mut self,

@@ -98,3 +98,54 @@ pub struct PpeSystem {
     /// Warm start (pressures of the previous step).
     pub x0: Vec<f64>,
 }
+
+/// Heap memory of a simulation's largest parts [bytes] (capacities at the time of the call).
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct MemoryUse {
+    /// Particle state (positions, velocities, pressures, kinds, ids) and the per-particle
+    /// fields and index maps of a step.
+    pub particles: usize,
+    /// The exact neighbour lists of the step.
+    pub neighbour_lists: usize,
+    /// The Verlet candidate lists (with skin) and their reference positions.
+    pub verlet_candidates: usize,
+    /// The walls' solid neighbours (listed once) and the solid bins.
+    pub wall_lists: usize,
+    /// The last step's PPE matrix (12 bytes per stored entry, 4 per row; the default core:
+    /// the consistent projection's operator is not counted), rebuilt every step.
+    pub ppe_matrix: usize,
+}
+
+impl MemoryUse {
+    /// Sum of the parts.
+    pub fn total(&self) -> usize {
+        self.particles
+            + self.neighbour_lists
+            + self.verlet_candidates
+            + self.wall_lists
+            + self.ppe_matrix
+    }
+}
+
+impl super::Simulation {
+    /// The heap memory of the simulation's largest parts.
+    pub fn memory_use(&self) -> MemoryUse {
+        use std::mem::size_of;
+        let p = &self.particles;
+        let v3 = size_of::<crate::particles::Vec3>();
+        let state = (2 * v3 + 8 + 1 + 4) * p.pos.len();
+        let fields = 8 * self.number_density.capacity()
+            + self.free_surface.capacity()
+            + self.pressure_kind.capacity()
+            + 4 * (self.slot_of.capacity() + self.row_of.capacity())
+            + v3 * self.solid_normal.capacity();
+        let c = &self.candidates;
+        MemoryUse {
+            particles: state + fields,
+            neighbour_lists: self.nl.heap_bytes(),
+            verlet_candidates: c.lists.heap_bytes() + v3 * c.ref_pos.capacity(),
+            wall_lists: c.solid.heap_bytes() + self.solid_bins.heap_bytes(),
+            ppe_matrix: 12 * self.stats.ppe_nnz + 4 * (self.stats.ppe_rows + 1),
+        }
+    }
+}
