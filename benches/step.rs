@@ -1,5 +1,6 @@
-//! Criterion benchmarks: neighbour search, PPE assembly, PPE solve and a full time step on (a) the 3-D dam break at
-//! about 50,000 fluid particles and (b) `droplet-paper` (2,222 fluid + 40,000 wall/dummy).
+//! Criterion benchmarks: neighbour search, PPE assembly, PPE solve and a full time step on (a)
+//! `dam-break-3d` (47,502 particles, the reference code's layout) and (b) `droplet-paper`
+//! (2,222 fluid + 40,000 wall/dummy).
 //! After each group the mean split of a step (neighbours / explicit / PPE assembly / PPE
 //! solve / correction) and the PCG iterations are printed. `frames` times the write of one
 //! frame of the paper's glass drop, uncompressed (the default) and at zlib level 1.
@@ -169,12 +170,8 @@ fn benches(c: &mut Criterion) {
     // The same glass drop split into phases (natsume, from its initial hemisphere).
     bench_case(c, "glass-phases", "glass", &[]);
     bench_case(c, "droplet-paper", "droplet-paper", &[]);
-    bench_case(
-        c,
-        "dam-break-50k",
-        "dam-break",
-        &["numerics.l0=1.05e-3", "numerics.dt=5e-5"],
-    );
+    // The reference code's 3-D dam break: 9,826 fluid + 37,676 wall/dummy, dt = 1 ms.
+    bench_case(c, "dam-break-3d", "dam-break-3d", &[]);
 }
 
 criterion_group!(step, benches);
