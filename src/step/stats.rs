@@ -100,7 +100,7 @@ pub struct PpeSystem {
 }
 
 /// Heap memory of a simulation's largest parts [bytes] (capacities at the time of the call).
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct MemoryUse {
     /// Particle state (positions, velocities, pressures, kinds, ids) and the per-particle
     /// fields and index maps of a step.
@@ -145,7 +145,10 @@ impl super::Simulation {
             neighbour_lists: self.nl.heap_bytes(),
             verlet_candidates: c.lists.heap_bytes() + v3 * c.ref_pos.capacity(),
             wall_lists: c.solid.heap_bytes() + self.solid_bins.heap_bytes(),
-            ppe_matrix: 12 * self.stats.ppe_nnz + 4 * (self.stats.ppe_rows + 1),
+            ppe_matrix: match self.stats.ppe_nnz {
+                0 => 0,
+                nnz => 12 * nnz + 4 * (self.stats.ppe_rows + 1),
+            },
         }
     }
 }
