@@ -12,16 +12,18 @@ use crate::pressure::tanaka_masunaga2010::NO_ROW;
 
 impl Simulation {
     /// Solve for the pressure on the non-Dirichlet liquid particles and correct the
-    /// velocities, with the operator built at the positions `pos_k` (r^k); returns (solve
-    /// info, rows, kinetic energy added).
+    /// velocities, with the operator built at the liquid positions `fluid_k` (r^k; they are
+    /// swapped in for the build and back, so `fluid_k` is unchanged); returns (solve info,
+    /// rows, kinetic energy added).
     pub(super) fn consistent_projection(
         &mut self,
         n_k: &[f64],
         dirichlet: &[bool],
-        pos_k: &[Vec3],
+        fluid_k: &mut [Vec3],
         dt: f64,
     ) -> (SolveInfo, usize, f64) {
         let nf = self.particles.n_fluid();
+        self.particles.pos[..nf].swap_with_slice(fluid_k);
         let (nl, kind) = (&self.nl, &self.particles.kind);
         let rows: Vec<u32> = (0..nl.len())
             .filter(|&s| !dirichlet[s] && kind[nl.query[s] as usize] == Kind::Fluid)
@@ -37,7 +39,9 @@ impl Simulation {
         let kappa = projection::kappa(self.radii.l0, &self.radii.grad);
         let slot_of = &self.slot_of;
         let near = |p: usize| nl.near(slot_of[p] as usize);
-        let op = Operator::build(&rows, nf, near, pos_k, &self.solid_normal, re, kappa);
+        let pos = &self.particles.pos;
+        let op = Operator::build(&rows, nf, near, pos, &self.solid_normal, re, kappa);
+        self.particles.pos[..nf].swap_with_slice(fluid_k);
         let pp = self.scenario.pressure.clone();
         let n0 = self.radii.nd.n0;
         let mut div = vec![0.0; rows.len()];

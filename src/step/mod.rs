@@ -194,7 +194,7 @@ impl Simulation {
         }
         st.neighbours_ms = ms(t);
         st.neighbour_rebuild = self.candidates.rebuilds > searches;
-        let saved = (
+        let mut saved = (
             self.particles.pos[..nf].to_vec(),
             self.particles.vel[..nf].to_vec(),
             self.particles.press.clone(),
@@ -220,9 +220,8 @@ impl Simulation {
             // The projection's operator is built at r^k, where the explicit forces were
             // evaluated (docs/departures.md): the step is then symplectic Euler for every
             // force, and central pair forces keep the angular momentum exactly.
-            let mut pos_k = self.particles.pos.clone();
-            pos_k[..nf].copy_from_slice(&saved.0);
-            let (info, nrows, corrected) = self.consistent_projection(&n_k, &dirichlet, &pos_k, dt);
+            let (info, nrows, corrected) =
+                self.consistent_projection(&n_k, &dirichlet, &mut saved.0, dt);
             st.solve_ms = ms(t);
             st.record_solve(&info, nrows);
             let t = Instant::now();
