@@ -14,7 +14,7 @@ use std::time::Duration;
 fn case(name: &str, overrides: &[&str]) -> Simulation {
     let o: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let sc = builtin::load(name, &o).expect("scenario");
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     // A few steps so that the pressure field (warm start) is developed.
     for _ in 0..5 {
         sim.step().expect("stable warm-up");
@@ -67,7 +67,7 @@ fn bench_case(c: &mut Criterion, label: &str, name: &str, overrides: &[&str]) {
     let inputs = sim.prepare_ppe();
     g.bench_function("ppe_assembly", |b| b.iter(|| sim.assemble_only(&inputs)));
     let sys = sim.assemble_only(&inputs);
-    let p = sim.scenario.pressure.clone();
+    let p = sim.settings.pressure.clone();
     g.bench_function("ppe_solve", |b| {
         b.iter(|| {
             let mut x = sys.x0.clone();

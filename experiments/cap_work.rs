@@ -20,6 +20,7 @@
 //! when F^s and F^sl sum over the whole solid.
 use nureru::models::surface_tension::classify::{Local, WetClass};
 use nureru::models::surface_tension::kondo2007::g;
+use nureru::models::surface_tension::natsume2022::NatsumeParams;
 use nureru::models::surface_tension::natsume2022::{
     Energies, along_normal_part, combine, heaviside,
 };
@@ -28,7 +29,6 @@ use nureru::models::surface_tension::virtual_work::{
     synthetic_energies,
 };
 use nureru::particles::Vec3;
-use nureru::scenario::wetting::WettingSpec;
 
 /// Neighbours a potential force of eq. (31) sums over.
 #[derive(Clone, Copy)]
@@ -134,7 +134,7 @@ impl Reading {
 }
 
 /// Preferred angles of every reading on solids of `youngs`, sorted by the largest miss.
-fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
+fn scan_readings(spec: &NatsumeParams, youngs: &[f64], split: bool) {
     let caps: Vec<(f64, CapOnPlate, Vec<DryWet>)> = cap_angles()
         .into_iter()
         .map(|t| {
@@ -232,7 +232,7 @@ fn scan_readings(spec: &WettingSpec, youngs: &[f64], split: bool) {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let model = args.next().unwrap_or_else(|| "natsume".into());
-    let mut table = toml::Table::try_from(WettingSpec::default())?;
+    let mut table = toml::Table::try_from(NatsumeParams::default())?;
     for kv in args {
         let (k, v) = kv
             .split_once('=')
@@ -240,7 +240,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {v}"))?["v"].clone();
         table.insert(k.to_string(), value);
     }
-    let spec: WettingSpec = table.try_into()?;
+    let spec: NatsumeParams = table.try_into()?;
     let youngs = [30.0, 60.0, 90.0, 120.0, 150.0];
     if model == "readings" || model == "dry-wet" {
         scan_readings(&spec, &youngs, model == "dry-wet");

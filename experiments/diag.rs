@@ -8,7 +8,7 @@ fn main() {
     let sc = builtin::load(&a[1], &a[4..]).expect("scenario");
     let steps: u64 = a[2].parse().unwrap();
     let every: u64 = a[3].parse().unwrap();
-    let mut sim = Simulation::new(sc).expect("build");
+    let mut sim = nureru::run::simulation(&sc).expect("build");
     let l0 = sim.radii.l0;
     let nf = sim.particles.n_fluid();
     let wall_top = (nf..sim.particles.len())

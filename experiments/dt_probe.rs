@@ -4,16 +4,15 @@
 //! the previous step's (a sign flip every step is the explicit-stiffness instability).
 //! `cargo run --release --example dt_probe -- SCENARIO STEPS EVERY [key=value ...]`.
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let sc = builtin::load(&a[1], &a[4..]).expect("scenario");
     let steps: u64 = a[2].parse().unwrap();
     let every: u64 = a[3].parse().unwrap();
-    let mut sim = Simulation::new(sc).expect("build");
+    let mut sim = nureru::run::simulation(&sc).expect("build");
     let l0 = sim.radii.l0;
-    let dt = sim.scenario.numerics.dt;
+    let dt = sim.settings.dt;
     let mut a_run_max = 0.0f64;
     let mut prev_v: Option<(usize, nureru::particles::Vec3)> = None;
     println!("dt = {dt:e} s, l0 = {l0:e} m");

@@ -2,14 +2,14 @@
 //! normal push F^surf·n^in (times l0, as a pressure, γ = 1, l0 = 1) of the surface particles
 //! at the poles and at the equator against the analytic mean curvature γκ.
 //! `cargo run --release --example ellipsoid`
+use nureru::models::surface_tension::natsume2022::NatsumeParams;
 use nureru::models::surface_tension::natsume2022::static_liquid_forces;
 use nureru::particles::Vec3;
-use nureru::scenario::wetting::WettingSpec;
 
 fn main() {
     let l0 = 1.0;
     // The default `[wetting]` detection parameters (r_e^st = 3.1 l0, η = 0.2, ...).
-    let cl = WettingSpec::default().classifier(l0);
+    let cl = NatsumeParams::default().classifier(l0);
     {
         let smooth = true;
         for q in [1.0, 1.1, 1.2, 1.3, 0.8] {

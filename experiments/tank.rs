@@ -5,7 +5,6 @@
 //! `cargo run --release --example tank -- SCENARIO STEPS EVERY [key=value ...]`.
 use nureru::measure::hydrostatic_line;
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -14,7 +13,7 @@ fn main() {
     let every: u64 = a[3].parse().unwrap();
     let (rho, g) = (sc.liquid().density, -sc.numerics.gravity[2]);
     let l0 = sc.numerics.l0;
-    let mut sim = Simulation::new(sc).expect("build");
+    let mut sim = nureru::run::simulation(&sc).expect("build");
     for s in 0..steps {
         if let Err(e) = sim.step() {
             println!("error at step {}: {e}", s + 1);

@@ -10,7 +10,7 @@
 //! R = 10 l0 drop at the default numerics and stored as [`RELAXED_FACTOR`].
 
 use crate::particles::Vec3;
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{Scenario, ScenarioError, WettingModel};
 use crate::step::{SimError, Simulation};
 
 pub use crate::models::surface_tension::natsume2022::RELAXED_FACTOR;
@@ -150,7 +150,10 @@ pub fn free_drop(
         .resolve_wetting()
         .map_err(|(k, m)| FreeDropError::Build(format!("{k}: {m}")))?
         .map_or(0.0, |w| w.gamma_l);
-    let relaxed_factor = sc.wetting.calibration_relaxed;
+    let relaxed_factor = match &sc.wetting.model {
+        WettingModel::Natsume(p) => p.calibration_relaxed,
+        _ => crate::models::surface_tension::natsume2022::RELAXED_FACTOR,
+    };
     let steps = sc.numerics.steps.unwrap_or(0);
     // The run's geometry and dt checks (a dt above a stability limit names the limit).
     let (mut sim, _) =

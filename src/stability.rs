@@ -3,7 +3,7 @@
 //! [`crate::geometry::fluid_extent_along`]), so an unstable dt is refused before the
 //! geometry is built.
 
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, WettingModel};
 use serde::Serialize;
 
 /// One stability limit on dt.
@@ -69,7 +69,7 @@ pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
             formula: format!("0.125 l0^2 / nu, nu = {nu:.3e} m^2/s"),
         });
     }
-    if sc.wetting.model != "none" && liquid.surface_tension > 0.0 {
+    if sc.wetting.model != WettingModel::None && liquid.surface_tension > 0.0 {
         let g = liquid.surface_tension;
         out.push(Limit {
             name: "capillary",

@@ -47,7 +47,7 @@ fn wall_top(sim: &Simulation) -> f64 {
 
 /// Run `sc` for `time` seconds; also returns the kinetic energy at `mark` seconds [J].
 fn settle(sc: Scenario, time: f64, mark: f64) -> (Simulation, f64) {
-    let mut sim = Simulation::new(sc).expect("builds");
+    let mut sim = nureru::run::simulation(&sc).expect("builds");
     let mut at_mark = f64::NAN;
     while sim.time < time - 1e-12 {
         if let Err(e) = sim.step() {
@@ -161,7 +161,7 @@ fn liquid_and_solid_forces_are_equal_and_opposite() {
 fn total_energy_never_grows() {
     use nureru::run::{self, RunOptions};
     let sc = drop_scenario("adhesion-glass-coarse", None);
-    let mut fresh = Simulation::new(sc.clone()).unwrap();
+    let mut fresh = nureru::run::simulation(&sc).unwrap();
     fresh.search_neighbours();
     let s0 = fresh.surface_energy().expect("adhesion implies an energy");
     let dir = std::env::temp_dir().join(format!("nureru-adhesion-energy-{}", std::process::id()));

@@ -7,29 +7,36 @@ use std::path::Path;
 /// Top-level modules of `src/`, bottom layer first. A module may use the modules of lower
 /// layers only. (The command line, `main.rs`, sits above all and uses the crate by name.)
 const LAYERS: &[&[&str]] = &[
-    // Data and leaf utilities: particles, the weight function, reductions, file formats.
+    // The physics core (crates/nureru-core). Data and leaf utilities: particles, the weight
+    // function, reductions, caps, the interrupt flag.
     &[
         "particles",
         "kernel",
         "reduce",
         "test_rng",
-        "io",
         "cap",
         "interrupt",
     ],
-    // Neighbour search, discrete operators, surface reconstruction.
-    &["neighbors", "operators", "mesh"],
-    // The pressure solve, free-surface detection; plots of files.
-    &["pressure", "free_surface", "plot"],
-    // Physics models and materials; reports of runs (then their pictures).
-    &["models", "report"],
+    // Neighbour search, discrete operators.
+    &["neighbors", "operators"],
+    // The pressure step, free-surface detection.
+    &["pressure", "free_surface"],
+    // Physics models and materials, with the register of wetting models.
+    &["models"],
+    // The time step: it receives built components (particles, settings, models), never
+    // the scenario.
+    &["step"],
+    // The product (src/). File formats; surface reconstruction and plots of files; reports
+    // of runs, then their pictures.
+    &["io"],
+    &["mesh", "plot"],
+    &["report"],
     &["render"],
     // The scenario: the description of a run, read and checked.
     &["scenario"],
     // What is built from a scenario before stepping.
     &["geometry"],
     &["stability"],
-    &["step"],
     &["measure"],
     &["run"],
     &["calibrate"],
@@ -101,17 +108,49 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
+/// The source roots: the physics core's crate, then the product's. The product names the
+/// core's modules through its re-exports (`crate::step`, …), so one layer order covers both.
+fn roots() -> [std::path::PathBuf; 2] {
+    let top = Path::new(env!("CARGO_MANIFEST_DIR"));
+    [top.join(CORE).join("src"), top.join("src")]
+}
+
+/// The physics core's crate directory.
+const CORE: &str = "crates/nureru-core";
+
+/// The core's top layer: everything the core holds sits at or below it.
+const CORE_TOP: &str = "step";
+
 #[test]
 fn every_import_points_down_the_layer_order() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src, &mut files);
-    files.sort();
     let mut wrong: BTreeMap<String, Vec<String>> = BTreeMap::new();
     let mut seen = 0;
-    for f in &files {
+    for src in roots() {
+        let mut files = Vec::new();
+        rust_files(&src, &mut files);
+        files.sort();
+        seen += scan(&src, &files, &mut wrong);
+    }
+    assert!(
+        seen > 100,
+        "only {seen} crate paths found: is the scan broken?"
+    );
+    assert!(
+        wrong.is_empty(),
+        "imports against the layer order (module layer must be lower): {wrong:#?}"
+    );
+}
+
+/// Check every `crate::` path of `files` (below `src`); returns how many were read.
+fn scan(
+    src: &Path,
+    files: &[std::path::PathBuf],
+    wrong: &mut BTreeMap<String, Vec<String>>,
+) -> usize {
+    let mut seen = 0;
+    for f in files {
         let rel = f
-            .strip_prefix(&src)
+            .strip_prefix(src)
             .unwrap()
             .to_string_lossy()
             .replace('\\', "/");
@@ -135,34 +174,65 @@ fn every_import_points_down_the_layer_order() {
             let layer = layer_of(&used)
                 .unwrap_or_else(|| panic!("src/{rel} uses `{used}`, which is in no layer"));
             if layer >= own {
-                wrong.entry(format!("src/{rel}")).or_default().push(used);
+                wrong
+                    .entry(format!("{}/{rel}", src.display()))
+                    .or_default()
+                    .push(used);
             }
         }
     }
-    assert!(
-        seen > 100,
-        "only {seen} crate paths found: is the scan broken?"
-    );
-    assert!(
-        wrong.is_empty(),
-        "imports against the layer order (module layer must be lower): {wrong:#?}"
-    );
+    seen
 }
 
-/// Every top-level module of `src/` has a layer (a new module must be placed).
+/// Every top-level module has a layer (a new module must be placed), and the core's
+/// modules sit at or below the core's top layer, the product's above it.
 #[test]
 fn every_module_has_a_layer() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    for e in std::fs::read_dir(&src).unwrap().flatten() {
-        let name = e
-            .file_name()
-            .to_string_lossy()
-            .trim_end_matches(".rs")
-            .to_string();
-        if name == "lib" || name == "main" {
-            continue;
+    let top = layer_of(CORE_TOP).unwrap();
+    for (k, src) in roots().iter().enumerate() {
+        for e in std::fs::read_dir(src).unwrap().flatten() {
+            let name = e
+                .file_name()
+                .to_string_lossy()
+                .trim_end_matches(".rs")
+                .to_string();
+            if name == "lib" || name == "main" {
+                continue;
+            }
+            let layer = layer_of(&name);
+            assert!(layer.is_some(), "{}/{name} is in no layer", src.display());
+            let in_core = layer.unwrap() <= top;
+            assert_eq!(
+                in_core,
+                k == 0,
+                "{}/{name}: core or product?",
+                src.display()
+            );
         }
-        assert!(layer_of(&name).is_some(), "src/{name} is in no layer");
+    }
+}
+
+/// The physics core is built without the command line, the output formats, the pictures
+/// and the surface reconstruction: its manifest names none of their crates.
+#[test]
+fn the_core_depends_on_no_command_line_or_output_crate() {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(CORE)
+        .join("Cargo.toml");
+    let text = std::fs::read_to_string(manifest).unwrap();
+    let table: toml::Table = toml::from_str(&text).unwrap();
+    let deps = table["dependencies"].as_table().unwrap();
+    assert!(deps.contains_key("rayon") && deps.contains_key("nalgebra"));
+    for banned in [
+        "clap",
+        "anyhow",
+        "plotters",
+        "vtkio",
+        "splashsurf_lib",
+        "indicatif",
+        "ctrlc",
+    ] {
+        assert!(!deps.contains_key(banned), "the core depends on {banned}");
     }
 }
 

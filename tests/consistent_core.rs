@@ -15,7 +15,7 @@ fn free_drop(core: &str, steps: u64) -> Simulation {
     ]
     .into();
     let sc = spheroid_scenario(10.0, 1.0, steps, &sets).expect("scenario");
-    Simulation::new(sc).expect("geometry")
+    nureru::run::simulation(&sc).expect("geometry")
 }
 
 /// rms speed of the liquid [m/s].

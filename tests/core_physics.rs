@@ -36,7 +36,7 @@ max = [0.009, 0.009, 0.014]
 #[test]
 fn still_box_without_gravity_stays_still() {
     let sc = tank_scenario(0.0, 1e-4, 200);
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     let nf = sim.particles.n_fluid();
     let interior_mean = |sim: &Simulation| {
         let v: Vec<f64> = (0..sim.particles.n_fluid())
@@ -65,7 +65,7 @@ fn still_box_without_gravity_stays_still() {
 #[test]
 fn stage_energy_gains_add_up_to_the_kinetic_energy_change() {
     let sc = tank_scenario(-9.81, 1e-4, 100);
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     let ke0 = sim.kinetic_energy();
     let mut gain = [0.0f64; 3];
     for _ in 0..100 {
@@ -97,7 +97,8 @@ fn state_after(threads: usize, steps: u64) -> Vec<(u32, [u64; 4])> {
         .build()
         .expect("pool");
     pool.install(|| {
-        let mut sim = Simulation::new(tank_scenario(-9.81, 1e-4, steps)).expect("geometry");
+        let mut sim =
+            nureru::run::simulation(&tank_scenario(-9.81, 1e-4, steps)).expect("geometry");
         for _ in 0..steps {
             sim.step().expect("step");
         }
@@ -206,7 +207,7 @@ min = [-0.005, -0.005, -0.005]
 max = [0.03, 0.01, 0.01]
 "#;
     let sc = Scenario::from_toml(text, "test-escape").expect("valid");
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     assert_eq!(sim.particles.n_fluid(), 64);
     let mut ended = None;
     for _ in 0..600 {

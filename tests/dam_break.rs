@@ -9,13 +9,12 @@
 
 use nureru::measure::surge_front;
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 /// (T, Z) of the n² = 2 Martin–Moyce series shipped in shared/validation.
 fn martin_moyce() -> Vec<(f64, f64)> {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/validation/martin_moyce_1952.csv"
+        "/validation/dam-break/martin_moyce_1952.csv"
     );
     let text = std::fs::read_to_string(path).expect("validation data");
     let mut v: Vec<(f64, f64)> = text
@@ -54,7 +53,7 @@ fn surge_front_matches_martin_moyce() {
     let g = 9.81;
     let t_scale = (2.0 * g / a).sqrt();
     let back_wall = -0.5 * l0;
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     let mut series = Vec::new();
     while sim.time * t_scale < 3.3 {
         sim.step().expect("stable dam break");

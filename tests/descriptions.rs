@@ -2,7 +2,6 @@
 //! (issue 28, defect 9: `glass-coarse` said 620, runs have 687).
 
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 /// The number N of the first "(N particles)" in `text` (commas allowed).
 fn quoted_count(text: &str) -> Option<usize> {
@@ -24,7 +23,7 @@ fn quoted_particle_counts_match_the_built_geometry() {
         let Some(quoted) = quoted_count(&sc.description) else {
             continue;
         };
-        let sim = Simulation::new(sc).unwrap();
+        let sim = nureru::run::simulation(&sc).unwrap();
         assert_eq!(sim.particles.n_fluid(), quoted, "{name}");
         checked += 1;
     }

@@ -9,12 +9,12 @@ use std::collections::{HashMap, HashSet};
 
 fn build(text: &str) -> Simulation {
     let sc = Scenario::from_toml(text, "geometry.toml").unwrap_or_else(|e| panic!("{e}"));
-    Simulation::new(sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
+    nureru::run::simulation(&sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
 }
 
 fn builtin_sim(name: &str) -> Simulation {
     let sc = builtin::load(name, &[]).unwrap_or_else(|e| panic!("{e}"));
-    Simulation::new(sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
+    nureru::run::simulation(&sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"))
 }
 
 /// Positions of the particles of one kind.
@@ -78,7 +78,7 @@ fn hemisphere_lattice_counts_match_method_10_1() {
 #[test]
 fn droplet_paper_has_the_papers_particle_counts() {
     let sim = builtin_sim("droplet-paper");
-    let l0 = sim.scenario.numerics.l0;
+    let l0 = sim.radii.l0;
     let p = &sim.particles;
     assert_eq!(p.n_fluid(), 2222, "liquid particles (strict hemisphere)");
     assert_eq!(p.count(Kind::Fluid), 2222);
@@ -276,7 +276,7 @@ fn tank_counts(n: [i64; 3], w: i64, d: i64, closed: bool) -> (usize, usize) {
 #[test]
 fn hydrostatic_tank_walls_are_one_spacing_from_the_fluid() {
     let sim = builtin_sim("hydrostatic");
-    let l0 = sim.scenario.numerics.l0;
+    let l0 = sim.radii.l0;
     assert_eq!(sim.particles.n_fluid(), 8000);
     // Inner space 0..19 × 0..19 × 0..26 (lattice indices), open top, 1 wall + 3 dummy.
     let (walls, dummies) = tank_counts([20, 20, 27], 1, 3, false);
@@ -311,7 +311,7 @@ fn hydrostatic_tank_walls_are_one_spacing_from_the_fluid() {
 #[test]
 fn dam_break_tank_walls_are_one_spacing_from_the_fluid() {
     let sim = builtin_sim("dam-break");
-    let l0 = sim.scenario.numerics.l0;
+    let l0 = sim.radii.l0;
     // Column 0..0.0543 × 0..0.0086 × 0..0.1115 at l0 = 2.8575 mm: 20 × 4 × 40.
     assert_eq!(sim.particles.n_fluid(), 20 * 4 * 40);
     // Tank inner extents 0..100 × 0..3 × 0..60.
@@ -420,7 +420,7 @@ count = [60, 60]
 "#
         );
         let sc = nureru::scenario::Scenario::from_toml(&text, "cap").expect("valid");
-        let sim = nureru::step::Simulation::new(sc).expect("geometry");
+        let sim = nureru::run::simulation(&sc).expect("geometry");
         let nf = sim.particles.n_fluid();
         let got = contact_angle_half_deg(&sim.particles.pos[..nf], -1.0e-4, 1.0e-4).expect("angle");
         println!(
@@ -443,7 +443,7 @@ fn a_drop_off_the_plate_has_no_contact_angle() {
     let text = "name = \"cap\"\n[numerics]\nl0 = 1.0e-4\ndt = 1.0e-5\nsteps = 1\n[fluid]\nmaterial = \"water\"\n\
         [[geometry]]\ntype = \"cap\"\nbase_center = [0.0, 0.0, 0.0]\ncontact_angle_deg = 90.0\nvolume = 2.0944e-9\n";
     let sc = nureru::scenario::Scenario::from_toml(text, "cap").expect("valid");
-    let sim = nureru::step::Simulation::new(sc).expect("geometry");
+    let sim = nureru::run::simulation(&sc).expect("geometry");
     let nf = sim.particles.n_fluid();
     let pos = &sim.particles.pos[..nf];
     let top = pos.iter().map(|p| p.z).fold(f64::MIN, f64::max);

@@ -6,7 +6,6 @@ mod common;
 
 use common::{BASE, geometry_blocks};
 use nureru::scenario::Scenario;
-use nureru::step::Simulation;
 
 #[test]
 fn fluid_free_scenario_is_a_geometry_error_at_the_geometry_block() {
@@ -17,7 +16,7 @@ fn fluid_free_scenario_is_a_geometry_error_at_the_geometry_block() {
     );
     assert!(!text.contains("box"));
     let sc = Scenario::from_toml(&text, "errors.toml").expect("parses: the check is geometric");
-    let Err((key, msg)) = Simulation::new(sc.clone()) else {
+    let Err((key, msg)) = nureru::run::simulation(&sc) else {
         panic!("a scenario without fluid must not build");
     };
     assert!(key.starts_with("geometry"), "key {key}: {msg}");
@@ -41,7 +40,7 @@ fn fluid_shape_without_lattice_points_is_an_error_at_its_block() {
         "type = \"sphere\"\ncenter = [0.5e-4, 0.5e-4, 0.5e-4]\nradius = 0.3e-4\n",
     );
     let sc = Scenario::from_toml(&text, "errors.toml").expect("parses");
-    let Err((key, msg)) = Simulation::new(sc.clone()) else {
+    let Err((key, msg)) = nureru::run::simulation(&sc) else {
         panic!("an empty fluid shape must not build");
     };
     assert_eq!(key, "geometry[0]", "{msg}");
@@ -58,7 +57,7 @@ fn fluid_overlapping_a_plate_is_an_error_at_the_fluid_block() {
     // The box reaches down to z = -3 l0, through the plate's top layers (z = -1 .. -4 l0).
     let text = BASE.replace("min = [0.0, 0.0, 0.0]", "min = [0.0, 0.0, -3.0e-4]");
     let sc = Scenario::from_toml(&text, "errors.toml").expect("parses");
-    let Err((key, msg)) = Simulation::new(sc.clone()) else {
+    let Err((key, msg)) = nureru::run::simulation(&sc) else {
         panic!("fluid inside the plate must not build");
     };
     assert_eq!(key, "geometry[0]", "{msg}");
@@ -79,7 +78,7 @@ fn fluid_overlapping_a_plate_is_an_error_at_the_fluid_block() {
     let (head, fluid_block, plate) = (&text[..split], &text[split..plate_at], &text[plate_at..]);
     let swapped = format!("{head}{plate}\n{}", fluid_block.trim_end());
     let sc = Scenario::from_toml(&swapped, "errors.toml").expect("parses");
-    let Err((key, msg)) = Simulation::new(sc.clone()) else {
+    let Err((key, msg)) = nureru::run::simulation(&sc) else {
         panic!("fluid inside the plate must not build");
     };
     assert_eq!(key, "geometry[1]", "{msg}");
@@ -107,7 +106,7 @@ fn fluid_overlapping_an_off_lattice_plate_is_an_error() {
             "center = [2.5e-4, 2.5e-4, -1.0e-4]",
         );
     let sc = Scenario::from_toml(&text, "errors.toml").expect("parses");
-    match Simulation::new(sc) {
+    match nureru::run::simulation(&sc) {
         Err((key, msg)) => assert_eq!(key, "geometry[0]", "{msg}"),
         Ok(sim) => panic!(
             "fluid inside an off-lattice plate was accepted ({} fluid particles)",
@@ -127,7 +126,7 @@ fn fluid_overlapping_a_rotated_solid_is_measured_in_the_solids_frame() {
                   wall_layers = 1\ndummy_layers = 0\n";
     let text = BASE.replace(plate, single);
     assert!(text.contains("count = [1, 1]"));
-    let sim = Simulation::new(Scenario::from_toml(&text, "errors.toml").expect("parses"))
+    let sim = nureru::run::simulation(&Scenario::from_toml(&text, "errors.toml").expect("parses"))
         .unwrap_or_else(|(k, m)| panic!("the exact l0 gap must build: {k}: {m}"));
     assert_eq!(sim.particles.len(), 216 + 1);
 
@@ -137,7 +136,7 @@ fn fluid_overlapping_a_rotated_solid_is_measured_in_the_solids_frame() {
          pivot = [-1.0e-4, 0.0, 0.0] }\n",
     );
     let sc = Scenario::from_toml(&turned, "errors.toml").expect("parses");
-    match Simulation::new(sc) {
+    match nureru::run::simulation(&sc) {
         Err((key, msg)) => {
             assert_eq!(key, "geometry[0]", "{msg}");
             assert!(msg.contains("geometry[1]"), "{msg}");
@@ -153,6 +152,6 @@ fn fluid_overlapping_a_rotated_solid_is_measured_in_the_solids_frame() {
          pivot = [2.0e-4, 2.0e-4, -1.0e-4] }\n",
     );
     let sc = Scenario::from_toml(&quarter, "errors.toml").expect("parses");
-    let sim = Simulation::new(sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"));
+    let sim = nureru::run::simulation(&sc).unwrap_or_else(|(k, m)| panic!("{k}: {m}"));
     assert_eq!(sim.particles.len(), 216 + 400);
 }

@@ -4,7 +4,6 @@
 use nureru::measure::hydrostatic_line;
 use nureru::particles::Kind;
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 /// The tank's hydrostatic line ([`hydrostatic_line`]) as (slope, mid rms, mid count, depth).
 fn fit(z: &[f64], p: &[f64], l0: f64) -> (f64, f64, usize, f64) {
@@ -17,9 +16,9 @@ fn hydrostatic_pressure_slope_and_noise() {
     let sc = builtin::load("hydrostatic", &[]).expect("built-in scenario");
     let (rho, g) = (sc.liquid().density, -sc.numerics.gravity[2]);
     let l0 = sc.numerics.l0;
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     assert_eq!(sim.particles.n_fluid(), 8000);
-    let steps = sim.scenario.total_steps();
+    let steps = sc.total_steps();
     // Average the pressure of each particle over the last 20 % of the run.
     let avg_from = steps * 4 / 5;
     let nf = sim.particles.n_fluid();

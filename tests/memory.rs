@@ -3,12 +3,11 @@
 
 use nureru::io::memory::peak_memory_mb;
 use nureru::scenario::builtin;
-use nureru::step::Simulation;
 
 #[test]
 fn memory_account_covers_the_lists_and_fits_in_the_peak() {
     let sc = builtin::load("hydrostatic", &[]).expect("scenario");
-    let mut sim = Simulation::new(sc).expect("geometry");
+    let mut sim = nureru::run::simulation(&sc).expect("geometry");
     for _ in 0..5 {
         sim.step().expect("step");
     }

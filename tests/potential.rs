@@ -147,7 +147,12 @@ fn wetting_scenarios_check_the_capillary_limit() {
     let width = "heaviside_width = 0.864";
     refused("kondo", width, "wetting.heaviside_width", "natsume");
     let angle = "contact_angle_deg = 60.0";
-    refused("natsume", angle, "wetting.contact_angle_deg", "solid");
+    refused(
+        "natsume",
+        angle,
+        "wetting.contact_angle_deg",
+        "`kondo` model",
+    );
     let no_model = text("kondo", 1e-5).replace("model = \"kondo\"\n", "");
     let err = Scenario::from_toml(&no_model, "w").expect_err("no model");
     assert_eq!(err.key(), Some("wetting.contact_angle_deg"), "{err}");
@@ -162,11 +167,22 @@ fn wetting_scenarios_check_the_capillary_limit() {
     assert_eq!(err.line(), Some(9), "{err}");
     // An explicit `model = "none"` switches the whole table off, whatever it holds.
     Scenario::from_toml(&text("none", 1e-5), "w").expect("switched off");
-    // The same keys at their defaults (as a run's scenario.toml writes them) are accepted.
+    // Another model's key is refused even at its default value: each model's table holds
+    // its own keys only.
     let at_default =
         text("kondo", 1e-5).replace("[[geometry]]", "r_wn = 3.1\nr_pin = 3.1\n[[geometry]]");
-    Scenario::from_toml(&at_default, "w").expect("defaults are no setting");
+    let err = Scenario::from_toml(&at_default, "w").expect_err("natsume keys under kondo");
+    assert_eq!(err.key(), Some("wetting.r_pin"), "{err}");
+    assert_eq!(err.line(), Some(12), "{err}");
+    // What a run writes back (`scenario.toml`) is the model's own table, and reads back.
     let sc = Scenario::from_toml(&text("kondo", 1e-5), "w").expect("valid");
+    let written = toml::to_string(&sc.wetting).expect("serialises");
+    assert!(
+        written.contains("contact_angle_deg") && !written.contains("r_pin"),
+        "{written}"
+    );
+    let back: nureru::scenario::WettingSpec = toml::from_str(&written).expect("reads back");
+    assert_eq!(back, sc.wetting);
     let lim = nureru::stability::limits(&sc, 1e-3);
     let cap = lim
         .iter()

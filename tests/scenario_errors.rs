@@ -7,12 +7,11 @@ mod common;
 use common::{BASE, assert_names, geometry_blocks, line_of, parse_err};
 use nureru::run::{self, RunError};
 use nureru::scenario::{Scenario, ScenarioError, builtin};
-use nureru::step::Simulation;
 
 #[test]
 fn base_scenario_is_valid_and_builds() {
     let sc = Scenario::from_toml(BASE, "errors.toml").expect("valid");
-    let sim = Simulation::new(sc).expect("geometry");
+    let sim = nureru::run::simulation(&sc).expect("geometry");
     assert_eq!(sim.particles.n_fluid(), 216);
     assert_eq!(sim.particles.len(), 216 + 400);
 }

@@ -2,15 +2,15 @@
 //! (`models::surface_tension::virtual_work`): which contact angle do their forces hold a drop
 //! at, before any dynamics? Against Young's equation, Q / (2π a² γ_l) = cos θ_Y − cos θ.
 
+use nureru::models::surface_tension::natsume2022::{Eq37Direction, NatsumeParams};
 use nureru::models::surface_tension::virtual_work::{
     CapOnPlate, REFERENCE_RADIUS, cap_angles, preferred_angle,
 };
 use nureru::particles::Vec3;
-use nureru::scenario::wetting::WettingSpec;
 
 /// Caps of 20°, 30°, …, 160° on a plate, with the default detection parameters.
 fn caps() -> Vec<(f64, CapOnPlate)> {
-    let spec = WettingSpec::default().cap_reading();
+    let spec = NatsumeParams::default().cap_reading();
     cap_angles()
         .into_iter()
         .map(|t| (t, CapOnPlate::new(t, REFERENCE_RADIUS, &spec)))
@@ -58,7 +58,7 @@ fn natsume_forces_pull_harder_on_a_more_wettable_solid() {
     // solid enters only as K γ_l cos θ_Y S_w, normal to a flat wall, on the wetting targets
     // near the contact line, and the rate is 0.363 (60° cap) and 0.184 (90° cap), measured:
     // docs/natsume.md records the angles it holds.
-    let spec = WettingSpec::default().cap_reading();
+    let spec = NatsumeParams::default().cap_reading();
     for theta in [60.0, 90.0] {
         let cap = CapOnPlate::new(theta, REFERENCE_RADIUS, &spec);
         let b = young_sensitivity(
@@ -78,9 +78,9 @@ fn eq37_along_the_normal_orders_the_solids_like_young() {
     // 38.4–69.9°) and the virtual work moves with cos θ_Y at 0.82 (60° cap) and 0.54 (90° cap)
     // of Young's rate (0.36 and 0.18 along F_i). Still short of Young at both ends.
     let caps = caps();
-    let spec = WettingSpec {
-        eq37_direction: nureru::scenario::wetting::Eq37Direction::Normal,
-        ..WettingSpec::default()
+    let spec = NatsumeParams {
+        eq37_direction: Eq37Direction::Normal,
+        ..NatsumeParams::default()
     }
     .cap_reading();
     let found: Vec<f64> = [30.0, 60.0, 90.0, 120.0, 150.0]

@@ -201,9 +201,8 @@ fn contact_line_alpha_of_the_paper_hemisphere() {
 /// surface it points into the drop (surface tension pulls a convex surface inward).
 #[test]
 fn recorded_surface_acceleration_pulls_a_free_drop_inward() {
-    use nureru::step::Simulation;
     let sc = nureru::calibrate::reference_scenario(6.0, 1, &[]).unwrap();
-    let mut sim = Simulation::new(sc).unwrap();
+    let mut sim = nureru::run::simulation(&sc).unwrap();
     sim.step().expect("stable");
     let nf = sim.particles.n_fluid();
     let (acc, class) = (&sim.surface.accel, &sim.surface.class);

@@ -148,13 +148,12 @@ fn free_drop_without_forces_stays_at_rest() {
 #[test]
 fn a_hydrophilic_kondo_drop_stays_above_the_wall() {
     use nureru::particles::Kind;
-    use nureru::step::Simulation;
     let set = [
         "wetting.model=\"kondo\"".into(),
         "wetting.contact_angle_deg=30.0".into(),
     ];
     let sc = builtin::load("glass-coarse", &set).unwrap();
-    let mut sim = Simulation::new(sc).unwrap();
+    let mut sim = nureru::run::simulation(&sc).unwrap();
     let p = &sim.particles;
     let top = (0..p.len())
         .filter(|&i| p.kind[i] == Kind::Wall)

@@ -3,6 +3,7 @@
 
 use super::{RunError, write_err};
 use crate::io::{pvd::PvdWriter, vtu};
+use crate::scenario::OutputSpec;
 use crate::step::Simulation;
 use std::path::{Path, PathBuf};
 
@@ -15,10 +16,12 @@ pub(super) struct Frames {
     last: Option<f64>,
     /// `[output.mesh]` and l0, when frames are meshed during the run.
     mesh: Option<(crate::mesh::MeshParams, f64)>,
+    /// zlib level of the frames (0 = uncompressed).
+    zlib_level: u32,
 }
 
 impl Frames {
-    pub(super) fn new(dir: &Path, sim: &Simulation) -> Result<Self, RunError> {
+    pub(super) fn new(dir: &Path, sim: &Simulation, out: &OutputSpec) -> Result<Self, RunError> {
         let nf = sim.particles.n_fluid();
         let p = &sim.particles;
         let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
@@ -37,15 +40,16 @@ impl Frames {
                     data: vtu::FieldData::Int(&id),
                 },
             ],
-            sim.scenario.output.zlib_level,
+            out.zlib_level,
         )?;
         Ok(Self {
             dir: dir.to_path_buf(),
             pvd: PvdWriter::new(dir.join("run.pvd")),
-            fields: sim.scenario.output.fields.clone(),
+            fields: out.fields.clone(),
             count: 0,
             last: None,
-            mesh: (sim.scenario.output.mesh.clone()).map(|m| (m, sim.radii.l0)),
+            mesh: (out.mesh.clone()).map(|m| (m, sim.radii.l0)),
+            zlib_level: out.zlib_level,
         })
     }
 
@@ -125,7 +129,7 @@ impl Frames {
             });
         }
         let name = format!("frames/fluid_{:06}.vtu", self.count);
-        let level = sim.scenario.output.zlib_level;
+        let level = self.zlib_level;
         vtu::write_vtu_with_level(&self.dir.join(&name), &pts, &fields, level)?;
         if let Some((params, l0)) = &self.mesh {
             self.write_mesh(&pts, params, *l0, &name)?;

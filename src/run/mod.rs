@@ -5,13 +5,15 @@ pub mod energy;
 pub mod equilibrium;
 mod frames;
 pub mod progress;
+mod setup;
 pub mod summary;
 mod types;
+pub use setup::{simulation, step_settings};
 
 use crate::io;
 use crate::measure;
 use crate::particles::{Kind, Vec3};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, WettingModel};
 use crate::stability;
 use crate::step::{SimError, Simulation};
 use frames::Frames;
@@ -51,7 +53,7 @@ pub fn prepare(
         &limits,
         allow_unstable_dt || sc.numerics.allow_unstable_dt,
     )?;
-    let sim = Simulation::new(sc.clone()).map_err(|(k, m)| {
+    let sim = simulation(&sc).map_err(|(k, m)| {
         if k == crate::interrupt::KEY {
             RunError::Interrupted(m)
         } else {
@@ -107,7 +109,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let total = sc.total_steps();
     if crate::interrupt::stop_after(sim.particles.len()) {
         // Stopped at the end of a big build: say so before its (long) first frames.
-        let mut summary = initial_summary(&sim, limits);
+        let mut summary = initial_summary(&sc.name, &sim, limits);
         summary.status = "interrupted".into();
         summary.message = Some(
             "interrupted (Ctrl-C or a termination signal) during the set-up, before the first \
@@ -117,7 +119,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         summary.write_even_when_full(&dir.join("summary.json"))?;
         return Ok(RunOutcome { dir, summary });
     }
-    let mut frames = Frames::new(&dir, &sim)?;
+    let mut frames = Frames::new(&dir, &sim, &sc.output)?;
     let series_path = dir.join("series.csv");
     let mut columns: Vec<String> = [
         "step",
@@ -151,11 +153,11 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
         }
     }
     let wall_top = wall_top_z(&sim);
-    let mut budget = energy_budget(&sim, wall_top);
+    let mut budget = energy_budget(&sc, &sim, wall_top);
     let mut monitor = equilibrium::Monitor::default();
     let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
 
-    let mut summary = initial_summary(&sim, limits);
+    let mut summary = initial_summary(&sc.name, &sim, limits);
     summary.write(&dir.join("summary.json"))?;
     // An output that fails mid-run stops the run, which says so in summary.json and
     // returns the error.
@@ -366,7 +368,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             summary.measurements.insert("young_angle_deg".into(), y);
         }
         // The angle the `kondo` model was given (eq. 6): what its drop should reach.
-        if sc.wetting.model == "kondo"
+        if matches!(sc.wetting.model, WettingModel::Kondo(_))
             && let Some(p) = w.kondo_angle_deg
         {
             summary
@@ -406,9 +408,9 @@ fn memory_report(m: &crate::step::MemoryUse, particles: usize) -> BTreeMap<Strin
 }
 
 /// summary.json at the start of a run: status `running`, the particle counts, the limits.
-fn initial_summary(sim: &Simulation, limits: Vec<stability::Limit>) -> Summary {
+fn initial_summary(name: &str, sim: &Simulation, limits: Vec<stability::Limit>) -> Summary {
     Summary {
-        scenario: sim.scenario.name.clone(),
+        scenario: name.to_string(),
         status: "running".into(),
         particles: Counts {
             fluid: sim.particles.n_fluid(),
@@ -427,10 +429,13 @@ fn initial_summary(sim: &Simulation, limits: Vec<stability::Limit>) -> Summary {
 /// The energy budget of a drop on a plate ([`energy`]), None unless the run measures a
 /// contact angle and the drop has an equilibrium angle: the Young angle of its solid, or
 /// the angle the `kondo` model prescribes.
-fn energy_budget(sim: &Simulation, wall_top: Option<f64>) -> Option<energy::EnergyBudget> {
-    let sc = &sim.scenario;
+fn energy_budget(
+    sc: &Scenario,
+    sim: &Simulation,
+    wall_top: Option<f64>,
+) -> Option<energy::EnergyBudget> {
     let w = sc.resolve_wetting().ok().flatten()?;
-    let eq = if sc.wetting.model == "kondo" {
+    let eq = if matches!(sc.wetting.model, WettingModel::Kondo(_)) {
         w.kondo_angle_deg
     } else {
         w.young_angle_deg

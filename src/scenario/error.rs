@@ -164,33 +164,38 @@ fn extent(v: &toml::Spanned<DeValue<'_>>) -> std::ops::Range<usize> {
     r
 }
 
-/// Does byte `offset` of `text` lie on or inside the top-level `geometry` array?
-fn in_geometry(text: &str, offset: usize) -> bool {
+/// Does byte `offset` of `text` lie on or inside the top-level value `name`?
+fn in_top_level(text: &str, offset: usize, name: &str) -> bool {
     let Ok(doc) = DeTable::parse(text) else {
         return false;
     };
     DeValue::Table(doc.into_inner())
-        .get("geometry")
+        .get(name)
         .is_some_and(|g| extent(g).contains(&offset))
 }
 
-/// The message of deserializing one `[[geometry]]` element on its own (None if it is valid).
-fn geometry_error(v: &toml::Value) -> Option<String> {
+/// The message of deserializing `v` as a `T` on its own (None if it is valid).
+fn element_error<T: serde::de::DeserializeOwned>(v: &toml::Value) -> Option<String> {
     v.clone()
-        .try_into::<crate::scenario::Geometry>()
+        .try_into::<T>()
         .err()
         .map(|e| e.message().trim().to_string())
 }
 
-/// Path (below the element) of the key that makes geometry element `el` fail with
-/// `message`, descending into tables: the key whose removal removes or changes the error.
+/// Path (below the element) of the key that makes element `el`, read as a `T` whose
+/// variants are told apart by the key `tag`, fail with `message`, descending into tables:
+/// the key whose removal removes or changes the error.
 /// Serde reports wrong types and unknown keys while it reads the entries, before it looks
 /// for missing ones, so removing the faulty key turns its error into another one (often
 /// "missing field" for that key) while removing any other key leaves it as it is. For a
 /// missing field, removing another required key only reports *that* key missing first, so
 /// such a change does not count. The `type` tag is tried last, since without it every
 /// element fails. An empty path means the element as a whole (e.g. a missing field).
-fn geometry_culprit(el: &toml::Value, message: &str) -> Vec<String> {
+fn culprit<T: serde::de::DeserializeOwned>(
+    el: &toml::Value,
+    message: &str,
+    tag: &str,
+) -> Vec<String> {
     fn table_at<'a>(v: &'a mut toml::Value, path: &[String]) -> Option<&'a mut toml::Table> {
         path.iter()
             .try_fold(v, |v, k| v.as_table_mut()?.get_mut(k))?
@@ -209,14 +214,14 @@ fn geometry_culprit(el: &toml::Value, message: &str) -> Vec<String> {
         };
         let mut keys: Vec<String> = table.keys().cloned().collect();
         if path.is_empty() {
-            keys.sort_by_key(|k| k == "type");
+            keys.sort_by_key(|k| k == tag);
         }
         let found = keys.into_iter().find(|k| {
             let mut trial = el.clone();
             if let Some(t) = table_at(&mut trial, &path) {
                 t.remove(k);
             }
-            explains(k, geometry_error(&trial))
+            explains(k, element_error::<T>(&trial))
         });
         match found {
             Some(k) => path.push(k),
@@ -233,14 +238,46 @@ fn geometry_key(text: &str) -> Option<String> {
     let doc: toml::Table = toml::from_str(text).ok()?;
     let items = doc.get("geometry")?.as_array()?;
     items.iter().enumerate().find_map(|(i, el)| {
-        let message = geometry_error(el)?;
+        let message = element_error::<crate::scenario::Geometry>(el)?;
         let mut key = format!("geometry[{i}]");
-        for k in geometry_culprit(el, &message) {
+        for k in culprit::<crate::scenario::Geometry>(el, &message, "type") {
             key.push('.');
             key.push_str(&k);
         }
         Some(key)
     })
+}
+
+/// Dotted key (`wetting.field`, or `wetting` itself) of what makes the `[wetting]` table
+/// fail on its own: like the geometry, the table is read through the internally tagged
+/// [`crate::scenario::WettingModel`], inside which the parser cannot point.
+fn wetting_key(text: &str) -> Option<String> {
+    let doc: toml::Table = toml::from_str(text).ok()?;
+    let table = doc.get("wetting")?;
+    let message = element_error::<crate::scenario::WettingSpec>(table)?;
+    let mut key = "wetting".to_string();
+    for k in culprit::<crate::scenario::WettingSpec>(table, &message, "model") {
+        key.push('.');
+        key.push_str(&k);
+    }
+    Some(key)
+}
+
+/// An unknown `[wetting]` key that another model reads: the message says which, so that a
+/// key left over from a model switch reads as such and not as a typo.
+fn wetting_hint(key: &str, message: &str) -> String {
+    let Some(k) = key.strip_prefix("wetting.") else {
+        return message.to_string();
+    };
+    let readers = crate::scenario::WettingModel::readers_of(k);
+    if !message.starts_with("unknown field") || readers.is_empty() {
+        return message.to_string();
+    }
+    let names: Vec<String> = readers.iter().map(|r| format!("`{r}`")).collect();
+    format!(
+        "{message}: `{k}` is a key of the {} model, which `model` does not select",
+        names.join(" and ")
+    )
 }
 
 /// Turn a TOML parser error into one that names line and key.
@@ -257,7 +294,18 @@ pub fn from_toml(e: toml::de::Error, text: &str, origin: &str) -> ScenarioError 
     }
     let start = e.span().map(|s| s.start);
     if let Some(key) = start
-        .filter(|&s| in_geometry(text, s))
+        .filter(|&s| in_top_level(text, s, "wetting"))
+        .and_then(|_| wetting_key(text))
+    {
+        return ScenarioError::Parse {
+            origin: origin.to_string(),
+            line: line_of_key(text, &key),
+            message: wetting_hint(&key, &message),
+            key: Some(key),
+        };
+    }
+    if let Some(key) = start
+        .filter(|&s| in_top_level(text, s, "geometry"))
         .and_then(|_| geometry_key(text))
     {
         return ScenarioError::Parse {

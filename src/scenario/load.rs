@@ -11,6 +11,15 @@ impl Scenario {
     /// Parse and validate; `budget`: also check the size budget ([`budget`]), which the
     /// file before its `--set` overrides is spared (an override may be what fits it).
     fn parse_checked(text: &str, origin: &str, budget: bool) -> Result<Self, ScenarioError> {
+        if let Some(key) = wetting::missing_model(text) {
+            let models = &wetting::WettingModel::NAMES[1..];
+            let msg = format!(
+                "has no effect: [wetting] has no `model`, and the default is \"none\" (no \
+                 surface tension); set model = one of {}, or \"none\" to switch the table off",
+                models.join(", ")
+            );
+            return Err(error::at_key(text, origin, &key, msg));
+        }
         let sc: Scenario = toml::from_str(text).map_err(|e| error::from_toml(e, text, origin))?;
         let mut sc = sc;
         let at = |(key, msg): (String, String)| error::at_key(text, origin, &key, msg);
@@ -18,13 +27,6 @@ impl Scenario {
         if budget {
             budget::check_particles(&sc).map_err(at)?;
             budget::check_run_length(&sc).map_err(at)?;
-        }
-        if let Some(key) = wetting::missing_model(text) {
-            let msg = "has no effect: [wetting] has no `model`, and the default is \"none\" (no \
-                       surface tension); set model = \"natsume\" or \"kondo\", or \"none\" to \
-                       switch the table off"
-                .to_string();
-            return Err(error::at_key(text, origin, &key, msg));
         }
         sc.source = Some((origin.to_string(), text.to_string()));
         Ok(sc)

@@ -13,7 +13,7 @@ pub use outputs::{errors, markdown};
 
 use crate::models::surface_tension::virtual_work;
 use crate::run::{self, RunOptions};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, WettingModel};
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -197,9 +197,10 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
     if let Some(m) = args
         .models
         .iter()
-        .find(|m| !["natsume", "kondo", "adhesion"].contains(&m.as_str()))
+        .find(|m| WettingModel::named(m).is_none_or(|w| w == WettingModel::None))
     {
-        bail!("--models: unknown model `{m}`; known: natsume, kondo, adhesion");
+        let known = &WettingModel::NAMES[1..];
+        bail!("--models: unknown model `{m}`; known: {}", known.join(", "));
     }
     if !(args.end_time.is_finite() && args.end_time > 0.0) {
         bail!(
@@ -286,16 +287,13 @@ fn static_angles(models: &[String], angles: &[f64], plan: &Plan) -> Result<Vec<O
         let Some(&first) = angles.first() else {
             continue;
         };
-        let spec = case_scenario(m, first, plan)?.1.wetting;
-        let model = match m.as_str() {
-            "kondo" => virtual_work::Model::Kondo,
-            "adhesion" => virtual_work::Model::Adhesion,
-            _ => virtual_work::Model::Natsume,
+        let spec = case_scenario(m, first, plan)?.1.wetting.model;
+        let (model, prescribed) = match &spec {
+            WettingModel::Kondo(p) => (virtual_work::Model::Kondo, p.contact_angle_deg),
+            WettingModel::Adhesion(_) => (virtual_work::Model::Adhesion, None),
+            _ => (virtual_work::Model::Natsume, None),
         };
-        let forced: Vec<f64> = angles
-            .iter()
-            .map(|&t| spec.contact_angle_deg.unwrap_or(t))
-            .collect();
+        let forced: Vec<f64> = angles.iter().map(|&t| prescribed.unwrap_or(t)).collect();
         out.extend(virtual_work::preferred_angles(
             model,
             &forced,
@@ -312,11 +310,14 @@ fn case_scenario(model: &str, theta: f64, plan: &Plan) -> Result<(String, Scenar
     let name = format!("{model}-{theta:03.0}");
     let sc = Scenario::from_toml_with_overrides(&text, &format!("{name}.toml"), plan.set).map_err(
         |e| {
-            // A valid key this model does not read (an unknown one is a parse error).
-            let ignored = matches!(e, crate::scenario::ScenarioError::Invalid { .. })
-                && e.key()
-                    .and_then(|k| k.strip_prefix("wetting."))
-                    .is_some_and(|k| !crate::scenario::wetting::model_reads(model, k));
+            // A key this model does not read but another one does (a typo reads nowhere).
+            let ignored = e
+                .key()
+                .and_then(|k| k.strip_prefix("wetting."))
+                .is_some_and(|k| {
+                    let readers = WettingModel::readers_of(k);
+                    !readers.is_empty() && !readers.contains(&model)
+                });
             let e = anyhow::Error::from(e);
             if ignored {
                 e.context(format!(
@@ -458,7 +459,7 @@ mod tests {
             let sc = case_scenario("natsume", theta, &plan)
                 .expect("valid case")
                 .1;
-            let sim = crate::step::Simulation::new(sc).expect("geometry");
+            let sim = crate::run::simulation(&sc).expect("geometry");
             let pos = &sim.particles.pos[..sim.particles.n_fluid()];
             let half = crate::measure::contact_angle_half_deg(pos, -l0, l0).expect("θ/2");
             (pos.len(), half)

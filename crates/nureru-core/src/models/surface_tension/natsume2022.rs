@@ -13,7 +13,7 @@
 //! hydrophilic drops do not spread).
 //! The optional calibration factor k_cal of METHOD §12.4 multiplies every C^k; it is measured
 //! once on the reference lattice sphere by [`calibration_factor`], never per scenario, and
-//! multiplied by the relaxed-drop factor of [`crate::calibrate`].
+//! multiplied by the relaxed-drop factor of `nureru::calibrate`.
 
 use super::classify::{Classifier, Local, WetClass, brute_force_lists};
 use super::ishii_sugii2012;
@@ -22,6 +22,7 @@ use crate::kernel::LatticeConstants;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
+use serde::{Deserialize, Serialize};
 
 /// Approximate Heaviside of eq. (38) on x = α/α0 − Dx/2 (I8): 1 below −Dx/2, 0 above Dx/2.
 pub fn heaviside(alpha_ratio: f64, dx: f64) -> f64 {
@@ -56,6 +57,162 @@ pub fn combine([f_s, f_l, f_sl]: [Vec3; 3], n_wall: &Vec3, h: f64, project: bool
 /// `n_in`, `(f · n^in) n^in` (`[wetting] eq37_direction = "normal"`).
 pub fn along_normal_part(f: Vec3, n_in: &Vec3) -> Vec3 {
     n_in * f.dot(n_in)
+}
+
+/// `wetting.eq37_direction`: the direction of eq. (37)'s force on the wetting targets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Eq37Direction {
+    /// Along F_i of eq. (36): the second line of eq. (37) read literally (the default).
+    Force,
+    /// Along n^in with the normal part F_i · n^in: the first line.
+    Normal,
+}
+
+/// `[wetting] model = "natsume"`: its keys (lengths in l0; defaults from METHOD §9.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct NatsumeParams {
+    /// Potential radius r_e^st [l0] (3.1); at most the largest neighbour radius.
+    pub re_st: f64,
+    /// η of eq. (23) (0.2).
+    pub eta: f64,
+    /// β1 of the eigenvalue test (0.2).
+    pub beta1: f64,
+    /// β2 of the eigenvalue test (0.8).
+    pub beta2: f64,
+    /// Marrone scan radius h [l0] (1.05).
+    pub marrone_h: f64,
+    /// Wall-neighbour radius r_wn [l0] (3.1, METHOD A11).
+    pub r_wn: f64,
+    /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred, METHOD
+    /// A12); 0 switches pinning off.
+    pub r_pin: f64,
+    /// Width Dx of the Heaviside of eq. (38) (0.75, I8).
+    pub heaviside_width: f64,
+    /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
+    /// drop shows the physical Laplace pressure (false: the paper's literal scale).
+    pub calibrate: bool,
+    /// With `calibrate`: the relaxed-drop factor of METHOD §12.4 on top of the lattice-sphere
+    /// k_cal (the part of the surface force the MPS projection does not turn into pressure;
+    /// measured by `nureru calibrate`, default [`RELAXED_FACTOR`]; 1 = the static
+    /// lattice-sphere calibration only).
+    pub calibration_relaxed: f64,
+    /// Direction of eq. (37)'s force on the wetting targets: `force` (along F_i of eq. 36,
+    /// the second line of eq. 37 read literally, the default) or `normal` (along n^in with
+    /// the normal part F_i · n^in, the first line: `d (P^n − P^n|flat) / h n^in`, P^n the
+    /// force in the normal direction). Outer particles are the same either way (F^l is
+    /// along n^in).
+    pub eq37_direction: Eq37Direction,
+}
+
+impl Default for NatsumeParams {
+    fn default() -> Self {
+        Self {
+            re_st: 3.1,
+            eta: 0.2,
+            beta1: 0.2,
+            beta2: 0.8,
+            marrone_h: 1.05,
+            r_wn: 3.1,
+            r_pin: 3.1,
+            heaviside_width: 0.75,
+            calibrate: true,
+            calibration_relaxed: RELAXED_FACTOR,
+            eq37_direction: Eq37Direction::Force,
+        }
+    }
+}
+
+impl NatsumeParams {
+    /// The classifier for spacing `l0` (lengths from l0 units to metres), with α0 computed
+    /// on the lattice.
+    pub fn classifier(&self, l0: f64) -> Classifier {
+        Classifier {
+            l0,
+            re_st: self.re_st * l0,
+            alpha0: PotentialConstants::compute(l0, self.re_st * l0).alpha0,
+            eta: self.eta,
+            beta1: self.beta1,
+            beta2: self.beta2,
+            marrone_h: self.marrone_h * l0,
+            r_wn: self.r_wn * l0,
+            r_pin: self.r_pin * l0,
+        }
+    }
+
+    /// What the static virtual-work test reads of these parameters (lengths in l0).
+    pub fn cap_reading(&self) -> super::virtual_work::Reading {
+        super::virtual_work::Reading {
+            classifier: self.classifier(1.0),
+            heaviside_width: self.heaviside_width,
+            along_normal: self.eq37_direction == Eq37Direction::Normal,
+        }
+    }
+
+    /// Value checks against the largest list radius `r_max` [l0]; errors name the key.
+    pub fn check(&self, r_max: f64) -> Result<(), (String, String)> {
+        let c = self.calibration_relaxed;
+        if !(c.is_finite() && (0.2..=5.0).contains(&c)) {
+            return Err((
+                "calibration_relaxed".into(),
+                format!(
+                    "must be a factor in [0.2, 5] (1 = lattice-sphere calibration only), got {c}"
+                ),
+            ));
+        }
+        super::check_radius("re_st", self.re_st, r_max)?;
+        super::check_radius("r_wn", self.r_wn, r_max)?;
+        if !(self.r_pin >= 0.0 && self.r_pin <= r_max) {
+            return Err((
+                "r_pin".into(),
+                format!(
+                    "must be in [0, {r_max}] l0 (0 = no pinning), got {}",
+                    self.r_pin
+                ),
+            ));
+        }
+        for (key, v) in [
+            ("eta", self.eta),
+            ("beta1", self.beta1),
+            ("beta2", self.beta2),
+        ] {
+            if !(v > 0.0 && v < 1.0) {
+                return Err((key.into(), format!("must be in (0, 1), got {v}")));
+            }
+        }
+        if self.beta1 >= self.beta2 {
+            return Err((
+                "beta2".into(),
+                format!("must exceed beta1 = {}, got {}", self.beta1, self.beta2),
+            ));
+        }
+        for (key, v) in [
+            ("marrone_h", self.marrone_h),
+            ("heaviside_width", self.heaviside_width),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err((key.into(), format!("must be > 0, got {v}")));
+            }
+        }
+        Ok(())
+    }
+
+    /// The model for spacing `w.l0` and the `[wetting]` solid's energies.
+    pub fn build(&self, w: &super::WettingInputs) -> NatsumeForce {
+        let energies = Energies {
+            gamma_l: w.gamma_l,
+            gamma_s: w.gamma_s,
+            gamma_sl: w.gamma_sl,
+        };
+        NatsumeForce::new(
+            self.classifier(w.l0),
+            energies,
+            self.calibrate.then_some(self.calibration_relaxed),
+            self.heaviside_width,
+        )
+        .along_normal(self.eq37_direction == Eq37Direction::Normal)
+    }
 }
 
 /// Surface free energies the model needs [N/m].
@@ -99,7 +256,7 @@ impl NatsumeForce {
         let pc = PotentialConstants::compute(l0, classifier.re_st);
         classifier.alpha0 = pc.alpha0;
         // METHOD §12.4: the lattice-sphere factor, times the relaxed-drop factor
-        // (`crate::calibrate`) when calibration is on.
+        // (`nureru::calibrate`) when calibration is on.
         let k_cal = calibrate.map_or(1.0, |relaxed| relaxed * calibration_factor(&classifier));
         Self {
             classifier,
@@ -166,10 +323,6 @@ impl NatsumeForce {
 }
 
 impl SurfaceForce for NatsumeForce {
-    fn name(&self) -> &'static str {
-        "natsume"
-    }
-
     fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport {
         let (nl, nf) = (ctx.nl, ctx.n_fluid);
         let locals = self.classifier.classify_all(
@@ -196,7 +349,7 @@ impl SurfaceForce for NatsumeForce {
     }
 }
 
-/// `calibration_relaxed` measured by `nureru calibrate` (`crate::calibrate`; 2,000 steps,
+/// `calibration_relaxed` measured by `nureru calibrate` (`nureru::calibrate`; 2,000 steps,
 /// mean over steps 500–2,000) at l0 = 0.1 mm, dt = 0.01 ms and the default `[pressure]` and
 /// `[wetting]` keys. It multiplies the lattice-sphere k_cal (docs/method.md §11.6).
 pub const RELAXED_FACTOR: f64 = 1.79;

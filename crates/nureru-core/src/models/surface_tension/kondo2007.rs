@@ -5,6 +5,7 @@
 //! All sums run over a perfect cubic lattice of spacing l0 and are computed, not hard-coded.
 
 use crate::particles::Vec3;
+use serde::{Deserialize, Serialize};
 
 /// Cohesive pair kernel (I4): `g(r) = −f^ip(r) = (r − l0)(r_e − r)` for r ≤ r_e, else 0.
 /// Attractive (g > 0) for l0 < r < r_e, repulsive for r < l0.
@@ -122,6 +123,53 @@ impl PotentialConstants {
     }
 }
 
+/// `[wetting] model = "kondo"`: its keys (lengths in l0).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct KondoParams {
+    /// Prescribed contact angle [degrees] of eq. (6); default: the solid's Young angle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_angle_deg: Option<f64>,
+    /// Potential radius r_e^st [l0] (3.1); at most the largest neighbour radius.
+    pub re_st: f64,
+}
+
+impl Default for KondoParams {
+    fn default() -> Self {
+        Self {
+            contact_angle_deg: None,
+            re_st: 3.1,
+        }
+    }
+}
+
+impl KondoParams {
+    /// The angle eq. (6) prescribes: `contact_angle_deg`, else the solid's Young angle.
+    pub fn angle_deg(&self, young_deg: Option<f64>) -> Option<f64> {
+        self.contact_angle_deg.or(young_deg)
+    }
+
+    /// Value checks against the largest list radius `r_max` [l0].
+    pub fn check(&self, r_max: f64) -> Result<(), (String, String)> {
+        if let Some(t) = self.contact_angle_deg
+            && !(t > 0.0 && t < 180.0)
+        {
+            return Err((
+                "contact_angle_deg".into(),
+                format!("must be in (0, 180) degrees, got {t}"),
+            ));
+        }
+        super::check_radius("re_st", self.re_st, r_max)
+    }
+
+    /// The model for the resolved energies (90° when no angle is known; the scenario
+    /// refuses that case before building).
+    pub fn build(&self, w: &super::WettingInputs) -> KondoForce {
+        let angle = self.angle_deg(w.young_deg).unwrap_or(90.0);
+        KondoForce::new(w.gamma_l, angle, w.l0, self.re_st * w.l0)
+    }
+}
+
 /// Kondo's potential-force surface tension with a prescribed contact angle, METHOD §5.2
 /// (the paper's baseline): on every liquid particle
 /// `F_i = C_ll Σ_{liquid j} g e_ij + C_sl Σ_{solid j} g e_ij` (eqs. 6–8 with (I4)), in N; the
@@ -181,10 +229,6 @@ pub fn pair_force(
 }
 
 impl crate::models::SurfaceForce for KondoForce {
-    fn name(&self) -> &'static str {
-        "kondo"
-    }
-
     fn accumulate(
         &self,
         ctx: &crate::models::SurfaceContext,

@@ -42,7 +42,7 @@ impl Simulation {
         let pos = &self.particles.pos;
         let op = Operator::build(&rows, nf, near, pos, &self.solid_normal, re, kappa);
         self.particles.pos[..nf].swap_with_slice(fluid_k);
-        let pp = self.scenario.pressure.clone();
+        let pp = self.settings.pressure.clone();
         let n0 = self.radii.nd.n0;
         let mut div = vec![0.0; rows.len()];
         op.divergence_into(&self.particles.vel[..nf], &mut div);

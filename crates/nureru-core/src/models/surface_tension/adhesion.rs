@@ -29,6 +29,33 @@ use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// `[wetting] model = "adhesion"`: its keys (lengths in l0).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AdhesionParams {
+    /// Potential radius r_e^st [l0] (3.1); at most the largest neighbour radius.
+    pub re_st: f64,
+}
+
+impl Default for AdhesionParams {
+    fn default() -> Self {
+        Self { re_st: 3.1 }
+    }
+}
+
+impl AdhesionParams {
+    /// Value checks against the largest list radius `r_max` [l0].
+    pub fn check(&self, r_max: f64) -> Result<(), (String, String)> {
+        super::check_radius("re_st", self.re_st, r_max)
+    }
+
+    /// The model for the resolved energies (W_a of every particle by id).
+    pub fn build(&self, w: &super::WettingInputs) -> AdhesionForce {
+        AdhesionForce::new(w.gamma_l, &w.w_a_by_id, w.l0, self.re_st * w.l0)
+    }
+}
 
 /// The pair-potential wetting model with one coefficient per solid particle.
 #[derive(Debug, Clone)]
@@ -141,10 +168,6 @@ impl AdhesionForce {
 }
 
 impl SurfaceForce for AdhesionForce {
-    fn name(&self) -> &'static str {
-        "adhesion"
-    }
-
     fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport {
         let mass = ctx.rho * self.l0.powi(3);
         acc[..ctx.n_fluid]

@@ -15,7 +15,7 @@ use rayon::prelude::*;
 impl Simulation {
     /// Step 4: Dirichlet flags (docs/method.md §7) of every listed particle at r*.
     pub(super) fn dirichlet_flags(&self, n_star: &[f64]) -> Vec<bool> {
-        let pp = &self.scenario.pressure;
+        let pp = &self.settings.pressure;
         let test = DirichletTest {
             beta: pp.beta,
             marrone: pp.marrone,
@@ -103,7 +103,7 @@ impl Simulation {
         for (k, row) in rows.iter().enumerate() {
             row_of[row.particle as usize] = k as u32;
         }
-        let pp = &self.scenario.pressure;
+        let pp = &self.settings.pressure;
         let src = Source {
             rho: self.liquid.density,
             dt,
@@ -128,7 +128,7 @@ impl Simulation {
 
     /// Step 5b: write the solution (clipped at 0 if asked); every other particle gets P = 0.
     pub(super) fn store_pressure(&mut self, rows: &[Row], x: &[f64]) {
-        let clip = self.scenario.pressure.clip_negative;
+        let clip = self.settings.pressure.clip_negative;
         let press = &mut self.particles.press;
         press.iter_mut().for_each(|p| *p = 0.0);
         for (row, &v) in rows.iter().zip(x) {
@@ -140,7 +140,7 @@ impl Simulation {
     /// `r^{k+1} = r* + dt (u^{k+1} − u*)`; returns the kinetic energy the correction added [J].
     pub(super) fn correct(&mut self, dt: f64) -> f64 {
         let nf = self.particles.n_fluid();
-        let pp = &self.scenario.pressure;
+        let pp = &self.settings.pressure;
         let r = &self.radii;
         let rep = Repulsion {
             eps_neg: pp.monaghan_eps_neg,

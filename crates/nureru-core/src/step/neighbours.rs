@@ -18,7 +18,7 @@ impl Simulation {
     /// skin, or the fluid changed).
     pub fn search_neighbours(&mut self) {
         let nf = self.particles.n_fluid();
-        let half_skin = 0.5 * self.scenario.numerics.neighbour_skin * self.radii.l0;
+        let half_skin = 0.5 * self.settings.neighbour_skin * self.radii.l0;
         let c = &self.candidates;
         let stale = c.ref_pos.len() != nf
             || half_skin == 0.0
@@ -63,7 +63,7 @@ impl Simulation {
     /// r_max + skin for the fluid and for the walls within that reach of fluid.
     pub fn rebuild_neighbours(&mut self) {
         let nf = self.particles.n_fluid();
-        let every = self.scenario.numerics.resort_every;
+        let every = self.settings.resort_every;
         let mut fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
         let due = self
             .candidates
@@ -75,7 +75,7 @@ impl Simulation {
             fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
             self.candidates.sorted_at = Some(self.steps);
         }
-        let skin = self.scenario.numerics.neighbour_skin * self.radii.l0;
+        let skin = self.settings.neighbour_skin * self.radii.l0;
         let r2 = (self.radii.max() + skin).powi(2);
         let bins = [&fluid_bins, &self.solid_bins];
         let q: Vec<u32> = (0..nf as u32).collect();
@@ -190,8 +190,7 @@ mod tests {
     /// again after fluid was removed (which shifts every solid index).
     #[test]
     fn lists_with_static_wall_parts_match_brute_force() {
-        let sc = crate::scenario::builtin::load("glass-coarse", &[]).expect("scenario");
-        let mut sim = Simulation::new(sc).expect("build");
+        let mut sim = Simulation::new(drop_on_plate()).expect("build");
         for _ in 0..40 {
             sim.step().expect("step");
         }
@@ -213,6 +212,57 @@ mod tests {
         assert_eq!(sim.remove_escaped(), leaving.len());
         sim.search_neighbours();
         check_against_brute_force(&sim);
+    }
+
+    /// A lattice hemisphere of radius 6.5 l0 (l0 = 0.15 mm) resting on a 30 × 30 plate of
+    /// one wall and three dummy layers, under `kondo` with a prescribed 30°: it spreads, so
+    /// the Verlet candidates must be rebuilt.
+    fn drop_on_plate() -> crate::step::Setup {
+        use crate::models::surface_tension::kondo2007::KondoForce;
+        use crate::step::{Setup, StepSettings};
+        let l0 = 1.5e-4;
+        let at = |i: i32, j: i32, k: i32| Vec3::new(i as f64, j as f64, k as f64) * l0;
+        let mut fluid = Vec::new();
+        for k in 0..7 {
+            for j in -7..=7 {
+                for i in -7..=7 {
+                    if ((i * i + j * j + k * k) as f64) < 6.5 * 6.5 {
+                        fluid.push(at(i, j, k));
+                    }
+                }
+            }
+        }
+        let mut solid = Vec::new();
+        for k in 1..=4 {
+            for j in -15..15 {
+                for i in -15..15 {
+                    let kind = if k == 1 { Kind::Wall } else { Kind::Dummy };
+                    solid.push((at(i, j, -k), kind));
+                }
+            }
+        }
+        let radii = crate::kernel::Radii::new(l0, 2.1, 3.1, 2.1);
+        let force = KondoForce::new(0.0728, 30.0, l0, 3.1 * l0);
+        Setup {
+            fluid,
+            solid,
+            domain: (at(-25, -25, -14), at(25, 25, 20)),
+            radii,
+            liquid: crate::particles::Liquid {
+                density: 998.2,
+                viscosity: 1.0e-3,
+                surface_tension: 0.0728,
+            },
+            settings: StepSettings {
+                dt: 1.5e-5,
+                gravity: Vec3::new(0.0, 0.0, -9.81),
+                pressure: Default::default(),
+                neighbour_skin: 0.4,
+                resort_every: 20,
+                blowup_courant: 1.0,
+            },
+            forces: vec![Box::new(force)],
+        }
     }
 
     fn check_against_brute_force(sim: &Simulation) {

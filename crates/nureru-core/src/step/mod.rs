@@ -2,18 +2,17 @@
 //! neighbours → surface-tension stage → explicit predictor → number density and free
 //! surface at r* → PPE → pressure correction → diagnostics.
 
-use crate::geometry;
 use crate::kernel::Radii;
 use crate::models::surface_tension::classify::WetClass;
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::neighbors::{Bins, CellGrid, NeighborLists};
 use crate::operators::collision::Collision;
 use crate::operators::{Cloud, koshizuka_oka1996 as ko};
-use crate::particles::{Kind, Particles, Vec3};
+use crate::particles::{Kind, Liquid, Particles, Vec3};
 use crate::pressure::pcg;
+use crate::pressure::settings::GradientForm;
 use crate::pressure::tanaka_masunaga2010::NO_ROW;
 use crate::reduce;
-use crate::scenario::{GradientForm, Liquid, Scenario};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -21,14 +20,16 @@ mod consistent;
 mod guard;
 mod neighbours;
 mod pressure;
+mod setup;
 mod stats;
 use neighbours::Candidates;
+pub use setup::{Setup, StepSettings};
 pub use stats::{MemoryUse, PpeInputs, PpeSystem, SimError, StepStats};
 
 /// A running simulation.
 pub struct Simulation {
-    /// The validated scenario.
-    pub scenario: Scenario,
+    /// What the step reads besides particles and models.
+    pub settings: StepSettings,
     /// All particles (fluid first).
     pub particles: Particles,
     /// Radii and lattice constants.
@@ -53,7 +54,6 @@ pub struct Simulation {
     pub surface: SurfaceReport,
     /// Kinds as seen by the pressure operators this step: walls without a PPE row are dummy.
     pressure_kind: Vec<Kind>,
-    gravity: Vec3,
     grid: CellGrid,
     solid_bins: Bins,
     domain: (Vec3, Vec3),
@@ -68,38 +68,44 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Build the initial particles of a validated scenario.
-    pub fn new(scenario: Scenario) -> Result<Self, (String, String)> {
-        let built = geometry::build(&scenario)?;
-        let size = built.fluid.len() + built.solid.len();
+    /// Start from built components: sort and bin the static solids once, and prepare the
+    /// consistent projection's wall normals when it is the pressure step.
+    pub fn new(setup: Setup) -> Result<Self, (String, String)> {
+        let Setup {
+            fluid,
+            solid,
+            domain,
+            radii,
+            liquid,
+            settings,
+            forces,
+        } = setup;
+        let size = fluid.len() + solid.len();
         crate::interrupt::check(size, "building the particle store")?;
-        let n = &scenario.numerics;
-        let radii = Radii::new(n.l0, n.re_grad, n.re_lap, n.re_nd);
-        let particles = Particles::new(&built.fluid, &built.solid);
+        let particles = Particles::new(&fluid, &solid);
         // Cells sized for the Verlet candidates' radius: their search scans two cells each side.
-        let r_list = radii.max() + n.neighbour_skin * n.l0;
-        let grid = CellGrid::new(built.domain_min, built.domain_max, r_list);
+        let r_list = radii.max() + settings.neighbour_skin * radii.l0;
+        let grid = CellGrid::new(domain.0, domain.1, r_list);
         let nf = particles.n_fluid();
         let mut sim = Simulation {
-            liquid: scenario.liquid(),
-            gravity: Vec3::from(n.gravity),
+            liquid,
             time: 0.0,
             steps: 0,
             removed: 0,
             stats: StepStats::default(),
             number_density: vec![0.0; particles.len()],
             free_surface: vec![false; particles.len()],
-            forces: Vec::new(),
+            forces,
             surface: SurfaceReport::default(),
             pressure_kind: Vec::new(),
             solid_bins: Bins::default(),
-            domain: (built.domain_min, built.domain_max),
+            domain,
             nl: NeighborLists::default(),
             candidates: Candidates::default(),
             slot_of: vec![NO_ROW; particles.len()],
             row_of: vec![NO_ROW; particles.len()],
             solid_normal: Vec::new(),
-            scenario,
+            settings,
             radii,
             grid,
             particles,
@@ -114,12 +120,7 @@ impl Simulation {
         sim.particles.permute_all(&full);
         sim.solid_bins = Bins::build(&sim.grid, &sim.particles.pos, nf..sim.particles.len());
         crate::interrupt::check(size, "binning the solid particles")?;
-        let mut shape_of_id = vec![usize::MAX; size];
-        shape_of_id[nf..].copy_from_slice(&built.solid_shape);
-        sim.forces =
-            crate::scenario::wetting::surface_models(&sim.scenario, &sim.radii, &shape_of_id)?;
-        crate::interrupt::check(size, "setting up the surface-force model")?;
-        if sim.scenario.pressure.gradient_form == GradientForm::Consistent {
+        if sim.settings.pressure.gradient_form == GradientForm::Consistent {
             sim.solid_normal = consistent::solid_normals(&sim.particles, sim.radii.grad.re);
         }
         Ok(sim)
@@ -142,7 +143,7 @@ impl Simulation {
     /// surface) and return what the PPE assembly needs. Leaves the simulation in the middle
     /// of a step (positions at r*): only [`Simulation::assemble_only`] may follow.
     pub fn prepare_ppe(&mut self) -> PpeInputs {
-        let dt = self.scenario.numerics.dt;
+        let dt = self.settings.dt;
         self.search_neighbours();
         let n_k = self.number_density_now();
         self.surface_accelerations();
@@ -156,7 +157,7 @@ impl Simulation {
     /// Benchmark helper: step 5a alone (rows, sources, matrix) from [`Simulation::prepare_ppe`];
     /// returns the system with the warm-start guess.
     pub fn assemble_only(&mut self, inputs: &PpeInputs) -> PpeSystem {
-        let dt = self.scenario.numerics.dt;
+        let dt = self.settings.dt;
         let (a, b, rows) = self.assemble_ppe(&inputs.n_k, &inputs.dirichlet, dt);
         let x0 = rows
             .iter()
@@ -178,7 +179,7 @@ impl Simulation {
     }
 
     fn step_on_pool(&mut self) -> Result<StepStats, SimError> {
-        let dt = self.scenario.numerics.dt;
+        let dt = self.settings.dt;
         let nf = self.particles.n_fluid();
         let mut st = StepStats::default();
 
@@ -215,7 +216,7 @@ impl Simulation {
         // 5. PPE at r*.
         let t = Instant::now();
         st.dirichlet = dirichlet.iter().filter(|&&d| d).count();
-        if self.scenario.pressure.gradient_form == GradientForm::Consistent {
+        if self.settings.pressure.gradient_form == GradientForm::Consistent {
             // 5.–6. The projection solves and corrects in one (no wall rows to mark).
             // The projection's operator is built at r^k, where the explicit forces were
             // evaluated (docs/departures.md): the step is then symplectic Euler for every
@@ -237,10 +238,10 @@ impl Simulation {
             .iter()
             .map(|r| self.particles.press[r.particle as usize])
             .collect();
-        let p = &self.scenario.pressure;
+        let p = &self.settings.pressure;
         let info = match p.solver {
             #[cfg(feature = "amg")]
-            crate::scenario::Solver::AmgCg => {
+            crate::pressure::settings::Solver::AmgCg => {
                 crate::pressure::amg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations)
             }
             _ => pcg::solve(&a, &b, &mut x, p.tolerance, p.max_iterations),
@@ -347,7 +348,7 @@ impl Simulation {
     /// Gravitational potential energy of the liquid [J], −Σ m g·x (zero at the origin).
     pub fn gravity_energy(&self) -> f64 {
         let m = self.liquid.density * self.radii.l0.powi(3);
-        let (p, g) = (&self.particles.pos, self.gravity);
+        let (p, g) = (&self.particles.pos, self.settings.gravity);
         -m * reduce::sum(self.particles.n_fluid(), |i| g.dot(&p[i]))
     }
 
@@ -391,7 +392,12 @@ impl Simulation {
     fn predict(&mut self, dt: f64) -> [f64; 2] {
         let nf = self.particles.n_fluid();
         let nu = self.liquid.viscosity / self.liquid.density;
-        let (c, nl, lap, g) = (self.cloud(), &self.nl, &self.radii.lap, self.gravity);
+        let (c, nl, lap, g) = (
+            self.cloud(),
+            &self.nl,
+            &self.radii.lap,
+            self.settings.gravity,
+        );
         let vel = &self.particles.vel;
         let (pinned, acc) = (&self.surface.pinned, &self.surface.accel);
         let u_star: Vec<Vec3> = (0..nf)
@@ -416,7 +422,7 @@ impl Simulation {
     /// Step 3b: collisions of particles closer than the collision distance (at r*); returns
     /// the kinetic energy they added [J] (negative where they take it out).
     fn collide(&mut self, dt: f64) -> f64 {
-        let pp = &self.scenario.pressure;
+        let pp = &self.settings.pressure;
         if pp.collision_distance <= 0.0 && pp.wall_collision_distance <= 0.0 {
             return 0.0;
         }

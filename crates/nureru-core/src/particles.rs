@@ -147,3 +147,14 @@ impl Particles {
         removed
     }
 }
+
+/// Liquid properties resolved from `[fluid]` and the material tables.
+#[derive(Debug, Clone, Copy)]
+pub struct Liquid {
+    /// Density ρ [kg/m³].
+    pub density: f64,
+    /// Dynamic viscosity μ [Pa s].
+    pub viscosity: f64,
+    /// Surface tension γ_l [N/m] (NaN when not given).
+    pub surface_tension: f64,
+}

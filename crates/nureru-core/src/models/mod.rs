@@ -32,8 +32,6 @@ pub struct SurfaceContext<'a> {
 
 /// A force per unit volume on liquid particles, evaluated explicitly at r^k (METHOD §9.1).
 pub trait SurfaceForce: Send + Sync {
-    /// Model name as selected in a scenario.
-    fn name(&self) -> &'static str;
     /// Add the acceleration F^surf_i / ρ of every fluid particle i to `acc[i]`.
     fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport;
     /// The surface energy the model implies [J] (relative to the bulk), for models that

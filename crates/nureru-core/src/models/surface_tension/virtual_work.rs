@@ -234,7 +234,7 @@ pub fn synthetic_energies(young_deg: f64) -> Energies {
 
 /// What the static test reads of a `[wetting]` table: the classifier in l0 units (l0 = 1)
 /// and `natsume`'s Heaviside width and eq. (37) direction (built by
-/// `scenario::wetting::WettingSpec::cap_reading`).
+/// [`super::WettingModel::cap_reading`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Reading {
     /// Detection and classification, lengths in l0.

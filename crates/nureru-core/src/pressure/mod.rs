@@ -7,4 +7,5 @@ pub mod csr;
 pub mod pcg;
 pub mod pcg_halves;
 pub mod projection;
+pub mod settings;
 pub mod tanaka_masunaga2010;

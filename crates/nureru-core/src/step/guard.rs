@@ -11,7 +11,7 @@ impl Simulation {
     /// Step 8: NaN or a speed above `blowup_courant · l0/dt` is a divergence.
     pub(super) fn check_state(&self, dt: f64) -> Result<(), SimError> {
         let p = &self.particles;
-        let limit = self.scenario.numerics.blowup_courant * self.radii.l0 / dt;
+        let limit = self.settings.blowup_courant * self.radii.l0 / dt;
         let bad = (0..p.n_fluid()).into_par_iter().find_first(|&i| {
             let (u, x) = (p.vel[i], p.pos[i]);
             u.norm().is_nan()
