@@ -4,6 +4,7 @@
 pub mod energy;
 pub mod equilibrium;
 mod frames;
+mod observe;
 pub mod progress;
 mod setup;
 pub mod summary;
@@ -136,25 +137,10 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     .iter()
     .map(|s| s.to_string())
     .collect();
-    if sc.measure.surge_front {
-        columns.push("surge_front_m".into());
+    let mut observers = observers(&sc, &sim);
+    for o in &observers {
+        columns.extend(o.columns());
     }
-    if sc.measure.contact_angle {
-        for c in ANGLE_KEYS {
-            columns.push(c.into());
-        }
-        columns.push("surface_work_j".into());
-    }
-    // Models that derive from an energy publish it with the gravitational and total energy.
-    let has_energy = sim.surface_energy().is_some();
-    if has_energy {
-        for c in ["surface_energy_j", "gravity_energy_j", "total_energy_j"] {
-            columns.push(c.into());
-        }
-    }
-    let wall_top = wall_top_z(&sim);
-    let mut budget = energy_budget(&sc, &sim, wall_top);
-    let mut monitor = equilibrium::Monitor::default();
     let mut series = Series::create(&series_path, columns).map_err(write_err(&series_path))?;
 
     let mut summary = initial_summary(&sc.name, &sim, limits);
@@ -174,11 +160,9 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     let frame_dt = sc.output.frame_interval;
     let mut next_frame = frame_dt;
     let started = Instant::now();
-    let fluid_at_start = sim.particles.n_fluid();
     let mut status = "completed";
     let mut searches = 0u64;
     let mut message = None;
-    let mut work = 0.0;
     while failure.is_none() && sim.steps < total {
         if INTERRUPTED.load(Ordering::SeqCst) {
             status = "interrupted";
@@ -201,9 +185,8 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             }
             Ok(st) => {
                 step_ms.push(t.elapsed().as_secs_f64() * 1e3);
-                work += st.surface_work_j.0 + st.surface_work_j.1;
-                if let Some(b) = budget.as_mut() {
-                    b.record(sim.time, sim.kinetic_energy(), st.surface_work_j);
+                for o in observers.iter_mut() {
+                    o.after_step(&sim, &st);
                 }
                 iters.push(st.ppe_iterations as f64);
                 rows_sum += st.ppe_rows as f64;
@@ -244,48 +227,24 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 *step_ms.last().unwrap_or(&0.0),
                 sim.particles.n_fluid() as f64,
             ];
-            if sc.measure.surge_front {
-                row.push(measure::surge_front(&sim));
-            }
-            if sc.measure.contact_angle && 2 * sim.particles.n_fluid() < fluid_at_start {
-                // A drop that lost half its liquid is no longer the drop being measured: the
-                // wetting forces threw it off the plate. An equilibrium of the remnant would
-                // be a false result, so the run stops as failed.
-                status = "diverged";
-                message = Some(format!(
-                    "the drop lost {} of its {fluid_at_start} particles by t = {:.4e} s (step {}): \
-                     the liquid left the plate and the domain, so no contact angle is measured",
-                    fluid_at_start - sim.particles.n_fluid(),
-                    sim.time,
-                    sim.steps
-                ));
+            let stop = observers
+                .iter_mut()
+                .find_map(|o| match o.row(&mut sim, &mut row) {
+                    observe::Verdict::Go => None,
+                    observe::Verdict::Stop(s, m) => Some((s, m)),
+                });
+            if let Some((s, m)) = stop {
+                status = s;
+                message = Some(m);
                 break;
-            }
-            if sc.measure.contact_angle {
-                let a = drop_angles(&sim, wall_top);
-                monitor.push(sim.time, sim.kinetic_energy(), a);
-                row.extend([a.half, a.fit, a.volume].map(|v| v.unwrap_or(f64::NAN)));
-                row.push(work);
-            }
-            if has_energy {
-                // The lists of the positions now (the next step would build the same ones).
-                sim.search_neighbours();
-                let (s, g) = (
-                    sim.surface_energy().unwrap_or(f64::NAN),
-                    sim.gravity_energy(),
-                );
-                row.extend([s, g, sim.kinetic_energy() + s + g]);
             }
             if let Err(e) = series.row(&row).map_err(write_err(&series_path)) {
                 failure = Some(e);
                 break;
             }
-            if sc.measure.equilibrium && monitor.settled(&sc.measure, sim.time) {
+            if let Some(m) = observers.iter().find_map(|o| o.settled(&sim)) {
                 status = "equilibrium";
-                message = Some(format!(
-                    "stopped at equilibrium at t = {:.4} s (step {})",
-                    sim.time, sim.steps
-                ));
+                message = Some(m);
                 prog.update(sim.steps, sim.time);
                 break;
             }
@@ -345,23 +304,8 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
     fin.insert("kinetic_energy_j".into(), sim.kinetic_energy());
     fin.insert("max_speed_m_s".into(), sim.max_speed());
     summary.final_state = fin;
-    if sc.measure.surge_front {
-        summary
-            .measurements
-            .insert("surge_front_m".into(), measure::surge_front(&sim));
-    }
-    if sc.measure.contact_angle {
-        if monitor.last_on_plate() == Some(false) && summary.message.is_none() {
-            summary.message = Some(
-                "no contact angle at the end: the drop was not on the plate (it jumped off)".into(),
-            );
-        }
-        let a = monitor.final_angles(sc.measure.equilibrium_window);
-        for (k, v) in ANGLE_KEYS.iter().zip([a.half, a.fit, a.volume]) {
-            if let Some(v) = v {
-                summary.measurements.insert(k.to_string(), v);
-            }
-        }
+    for o in &observers {
+        o.finish(&sim, &mut summary);
     }
     if let Ok(Some(w)) = sc.resolve_wetting() {
         if let Some(y) = w.young_angle_deg {
@@ -376,7 +320,6 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
                 .insert("prescribed_angle_deg".into(), p);
         }
     }
-    summary.energy_budget = budget;
     let written = summary.write_even_when_full(&dir.join("summary.json"));
     if let Some(e) = failure {
         return Err(e);
@@ -424,6 +367,31 @@ fn initial_summary(name: &str, sim: &Simulation, limits: Vec<stability::Limit>) 
         pid: Some(std::process::id()),
         ..Default::default()
     }
+}
+
+/// What the run measures ([`observe`]): the surge front, the contact angles with the
+/// equilibrium stop, the model's surface energy, the energy budget, as the scenario asks.
+fn observers(sc: &Scenario, sim: &Simulation) -> Vec<Box<dyn observe::Observer>> {
+    let mut out: Vec<Box<dyn observe::Observer>> = Vec::new();
+    if sc.measure.surge_front {
+        out.push(Box::new(observe::SurgeFront));
+    }
+    let wall_top = wall_top_z(sim);
+    if sc.measure.contact_angle {
+        out.push(Box::new(observe::ContactAngle::new(
+            &sc.measure,
+            sim,
+            wall_top,
+        )));
+    }
+    // Models that derive from an energy publish it with the gravitational and total energy.
+    if sim.surface_energy().is_some() {
+        out.push(Box::new(observe::Energy));
+    }
+    if let Some(b) = energy_budget(sc, sim, wall_top) {
+        out.push(Box::new(observe::Budget(b)));
+    }
+    out
 }
 
 /// The energy budget of a drop on a plate ([`energy`]), None unless the run measures a
