@@ -1,5 +1,7 @@
 //! `nureru` command line (clap): run, scenarios, scenario show, materials, mesh, render.
 
+mod cli;
+
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 use nureru::models::kitazaki_hata1972 as materials;
@@ -83,9 +85,9 @@ enum Command {
         json: bool,
     },
     /// Reconstruct liquid surface meshes (PLY + OBJ) of a run's frames.
-    Mesh(nureru::mesh::cli::MeshArgs),
+    Mesh(cli::mesh::MeshArgs),
     /// Render pictures (PNG, or an animated GIF) of a run's frames.
-    Render(nureru::render::cli::RenderArgs),
+    Render(cli::render::RenderArgs),
     /// Free water drop without gravity (METHOD §12.7 test 2): its core pressure against the
     /// Laplace pressure 2γ/R, its roundness, and the `wetting.calibration_relaxed` that would
     /// make the two pressures agree.

@@ -41,6 +41,8 @@ const LAYERS: &[&[&str]] = &[
     &["run"],
     &["calibrate"],
     &["oscillation", "sweep"],
+    // The command line's own modules beside main.rs (the binary).
+    &["cli"],
 ];
 
 fn layer_of(module: &str) -> Option<usize> {

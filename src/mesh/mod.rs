@@ -22,7 +22,6 @@
 //! Reconstruction is done in lattice units (positions divided by `l0`) and single precision,
 //! then scaled back to metres.
 
-pub mod cli;
 mod iso;
 pub mod run;
 mod write;

@@ -7,7 +7,6 @@
 //! twice the output resolution and box-filtered down (anti-aliasing); tiny-skia draws the
 //! overlay lines and encodes the PNG; labels use a built-in bitmap font ([`font`]).
 
-pub mod cli;
 pub mod font;
 pub mod goniometer;
 pub mod raster;
@@ -21,7 +20,7 @@ use raster::{Camera, Canvas, Material, ShadowMap};
 use tiny_skia::{Color, LineCap, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 /// Viewing direction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum View {
     /// Looking along +y: x to the right, z up (the goniometer view).
     Side,
@@ -32,6 +31,9 @@ pub enum View {
 }
 
 impl View {
+    /// Every view.
+    pub const ALL: [View; 3] = [View::Side, View::Oblique, View::Top];
+
     /// Lower-case name used in file names.
     pub fn name(self) -> &'static str {
         match self {

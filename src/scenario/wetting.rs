@@ -22,7 +22,7 @@ pub struct WettingSpec {
     /// angle with the liquid is this [degrees].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub young_angle_deg: Option<f64>,
-    /// `model = "adhesion" | "kondo" | "natsume" | "none"` and that model's keys.
+    /// `model = "NAME"` (one of [`WettingModel::NAMES`]) and that model's keys.
     #[serde(flatten)]
     pub model: WettingModel,
 }

@@ -1,6 +1,6 @@
 //! Command-line arguments of `nureru mesh` (flattened into the binary's clap parser).
 
-use super::{FrameSel, MeshParams, mesh_run};
+use nureru::mesh::{FrameSel, MeshParams, mesh_run};
 use std::path::PathBuf;
 
 /// Frame choice shared by `nureru mesh` and `nureru render`.

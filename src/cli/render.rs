@@ -1,8 +1,8 @@
 //! Command-line arguments of `nureru render` (flattened into the binary's clap parser).
 
-use super::{View, render_gif, render_run};
-use crate::mesh::FrameSel;
-use crate::mesh::cli::FrameArgs;
+use super::mesh::FrameArgs;
+use nureru::mesh::FrameSel;
+use nureru::render::{View, render_gif, render_run};
 use std::path::PathBuf;
 
 /// `nureru render RUN_DIR`: pictures to RUN_DIR/render/<view>_NNNNNN.png (or <view>.gif).
@@ -13,8 +13,8 @@ pub struct RenderArgs {
     /// Which frames.
     #[command(flatten)]
     pub frames: FrameArgs,
-    /// Viewing direction.
-    #[arg(long, value_enum, default_value = "side")]
+    /// Viewing direction: side, oblique or top.
+    #[arg(long, default_value = "side", value_parser = parse_view)]
     pub view: View,
     /// Picture width in pixels.
     #[arg(long, default_value_t = 800)]
@@ -25,6 +25,17 @@ pub struct RenderArgs {
     /// Write one animated GIF of the frames (default: all frames) instead of PNGs.
     #[arg(long)]
     pub gif: bool,
+}
+
+/// `--view`: one of the names of [`View::ALL`].
+fn parse_view(s: &str) -> Result<View, String> {
+    View::ALL
+        .into_iter()
+        .find(|v| v.name() == s)
+        .ok_or_else(|| {
+            let names: Vec<&str> = View::ALL.iter().map(|v| v.name()).collect();
+            format!("unknown view `{s}`; known: {}", names.join(", "))
+        })
 }
 
 impl RenderArgs {
