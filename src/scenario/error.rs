@@ -189,7 +189,7 @@ fn element_error<T: serde::de::DeserializeOwned>(v: &toml::Value) -> Option<Stri
 /// for missing ones, so removing the faulty key turns its error into another one (often
 /// "missing field" for that key) while removing any other key leaves it as it is. For a
 /// missing field, removing another required key only reports *that* key missing first, so
-/// such a change does not count. The `type` tag is tried last, since without it every
+/// such a change does not count. The tag is tried last, since without it every
 /// element fails. An empty path means the element as a whole (e.g. a missing field).
 fn culprit<T: serde::de::DeserializeOwned>(
     el: &toml::Value,
