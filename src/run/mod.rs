@@ -9,7 +9,7 @@ pub mod progress;
 mod setup;
 pub mod summary;
 mod types;
-pub use setup::{simulation, step_settings};
+pub use setup::simulation;
 
 use crate::io;
 use crate::measure;

@@ -21,18 +21,22 @@ pub(super) enum Verdict {
 
 /// A measurement of the run, called by the loop.
 pub(super) trait Observer {
-    /// Its series.csv columns.
-    fn columns(&self) -> Vec<String>;
+    /// Its series.csv columns (none by default).
+    fn columns(&self) -> Vec<String> {
+        Vec::new()
+    }
     /// After every step.
     fn after_step(&mut self, _sim: &Simulation, _st: &StepStats) {}
     /// Its values at a series row (one per column), or why the run must stop first.
-    fn row(&mut self, sim: &mut Simulation, row: &mut Vec<f64>) -> Verdict;
+    fn row(&mut self, _sim: &mut Simulation, _row: &mut Vec<f64>) -> Verdict {
+        Verdict::Go
+    }
     /// After a row is written: a reason to stop now (the message), if any.
     fn settled(&self, _sim: &Simulation) -> Option<String> {
         None
     }
     /// Its figures at the end.
-    fn finish(&self, sim: &Simulation, summary: &mut Summary);
+    fn finish(&self, _sim: &Simulation, _summary: &mut Summary) {}
 }
 
 /// The dam break's surge front (`[measure] surge_front`).
@@ -142,17 +146,9 @@ impl Observer for ContactAngle {
 pub(super) struct Budget(pub(super) EnergyBudget);
 
 impl Observer for Budget {
-    fn columns(&self) -> Vec<String> {
-        Vec::new()
-    }
-
     fn after_step(&mut self, sim: &Simulation, st: &StepStats) {
         self.0
             .record(sim.time, sim.kinetic_energy(), st.surface_work_j);
-    }
-
-    fn row(&mut self, _sim: &mut Simulation, _row: &mut Vec<f64>) -> Verdict {
-        Verdict::Go
     }
 
     fn finish(&self, _sim: &Simulation, summary: &mut Summary) {
@@ -181,6 +177,4 @@ impl Observer for Energy {
         row.extend([s, g, sim.kinetic_energy() + s + g]);
         Verdict::Go
     }
-
-    fn finish(&self, _sim: &Simulation, _summary: &mut Summary) {}
 }

@@ -9,7 +9,7 @@ use crate::scenario::Scenario;
 use crate::step::{Setup, Simulation, StepSettings};
 
 /// The step settings of a validated scenario.
-pub fn step_settings(sc: &Scenario) -> StepSettings {
+fn step_settings(sc: &Scenario) -> StepSettings {
     let n = &sc.numerics;
     StepSettings {
         dt: n.dt,
