@@ -76,11 +76,14 @@ fn shape(sim: &Simulation, l0: f64) -> (f64, f64, f64, f64) {
     let c = centre(sim);
     // The drop's own surface: satellites that left the main body are not its shape.
     let body = crate::measure::main_body(pos, 1.5 * l0);
-    // The wetting model's surface particles; without a model (`wetting.model = "none"`),
-    // the pressure's free-surface particles.
+    // The wetting model's surface particles; for a model that does not classify, the
+    // pressure's free-surface particles, or, on a core with no Dirichlet rows, those whose
+    // number density is below 0.97 n0 (the usual free-surface test).
+    let dirichlet = sim.free_surface.iter().any(|&f| f);
     let on_surface = |i: usize| match sim.surface.class.get(i) {
         Some(k) => k.is_surface(),
-        None => sim.free_surface.get(i).copied().unwrap_or(false),
+        None if dirichlet => sim.free_surface[i],
+        None => sim.number_density.get(i).is_some_and(|&n| n < 0.97),
     };
     let radii: Vec<f64> = body
         .iter()
