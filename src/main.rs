@@ -129,7 +129,7 @@ enum Command {
     },
     /// The paper's Fig. 7: every Young angle with each wetting model to equilibrium;
     /// writes sweep.csv, sweep.md and sweep.png.
-    Sweep(nureru::sweep::SweepArgs),
+    Sweep(cli::sweep::SweepArgs),
 }
 
 /// The scenario overrides `nureru calibrate` and `nureru oscillate` share.
@@ -223,8 +223,9 @@ fn dispatch(cli: Cli) -> Result<ExitCode> {
                 run::INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst)
             })
             .ok();
-            let (dir, cases) = nureru::sweep::run_sweep(&args)?;
-            print!("{}", nureru::sweep::markdown(&cases, args.start));
+            let opts = args.options();
+            let (dir, cases) = nureru::sweep::run_sweep(&opts)?;
+            print!("{}", nureru::sweep::markdown(&cases, opts.start));
             println!("output: {}", dir.display());
             Ok(ExitCode::SUCCESS)
         }

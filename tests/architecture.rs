@@ -248,3 +248,21 @@ fn the_scan_reads_paths_and_groups() {
         ["step", "kernel", "io", "measure"]
     );
 }
+
+/// The command line is a thin layer: in the product's library, no source outside `main.rs`
+/// and `src/cli/` names clap (the library takes plain values, e.g. `sweep::SweepOptions`).
+#[test]
+fn only_the_command_line_uses_clap() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    assert!(files.len() > 20, "{} sources", files.len());
+    let cli = src.join("cli");
+    for f in files {
+        if f.starts_with(&cli) || f == src.join("main.rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(!code(&text).contains("clap"), "{} uses clap", f.display());
+    }
+}

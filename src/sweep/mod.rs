@@ -18,50 +18,63 @@ use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-/// Command-line options of `nureru sweep`.
-#[derive(Debug, Clone, clap::Args)]
-pub struct SweepArgs {
-    /// Particle spacing [m] (the paper's 1e-4 by default); dt scales as l0^1.5 from 1e-5 s.
-    #[arg(long, conflicts_with = "coarse")]
+/// The Young angles of the paper's Fig. 7 [degrees] (the default of `--angles`).
+pub const ANGLES: [f64; 13] = [
+    30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0, 130.0, 140.0, 150.0,
+];
+/// The models swept by default.
+pub const MODELS: [&str; 2] = ["natsume", "kondo"];
+/// Runs at the same time by default.
+pub const JOBS: usize = 2;
+/// Simulated time limit of each run by default [s].
+pub const END_TIME: f64 = 1.0;
+/// The paper's spacing [m], the default.
+pub const PAPER_L0: f64 = 1e-4;
+/// The coarse quick look's spacing [m] (`--coarse`).
+pub const COARSE_L0: f64 = 1.5e-4;
+
+/// What `nureru sweep` does (the command line's arguments, plain; src/cli/sweep.rs).
+#[derive(Debug, Clone)]
+pub struct SweepOptions {
+    /// Particle spacing [m] (default [`PAPER_L0`]); dt scales as l0^1.5 from 1e-5 s.
     pub l0: Option<f64>,
-    /// Coarse quick look: l0 = 0.15 mm.
-    #[arg(long)]
-    pub coarse: bool,
-    /// Young angles [degrees], comma-separated.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "30,40,50,60,70,80,90,100,110,120,130,140,150"
-    )]
+    /// Young angles [degrees].
     pub angles: Vec<f64>,
-    /// Models, comma-separated (natsume, kondo, adhesion).
-    #[arg(long, value_delimiter = ',', default_value = "natsume,kondo")]
+    /// Models by name.
     pub models: Vec<String>,
     /// Runs at the same time (they share the thread pool).
-    #[arg(long, short = 'j', default_value_t = 2)]
     pub jobs: usize,
     /// Simulated time limit of each run [s] (runs stop earlier at equilibrium).
-    #[arg(long, default_value_t = 1.0)]
     pub end_time: f64,
     /// Output directory (default: runs/sweep, then -2, -3, ...).
-    #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Replace nureru's files in an existing --out directory.
-    #[arg(long)]
+    /// Replace nureru's files in an existing `out` directory.
     pub force: bool,
-    /// Override a value of every case's scenario, e.g. --set pressure.gamma_tm=0.01
-    /// (repeatable; each case's scenario.toml records it). A key only one model reads, such
-    /// as wetting.heaviside_width, needs --models with that model alone.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
+    /// `KEY=VALUE` overrides of every case's scenario (each case's scenario.toml records
+    /// them).
     pub set: Vec<String>,
-    /// The drop each case starts from: the paper's hemisphere, or the cap of the case's Young
-    /// angle with as many particles (already at Young: an emergent angle must stay there).
-    #[arg(long, value_enum, default_value_t = Start::Hemisphere)]
+    /// The drop each case starts from.
     pub start: Start,
 }
 
+impl Default for SweepOptions {
+    fn default() -> Self {
+        Self {
+            l0: None,
+            angles: ANGLES.to_vec(),
+            models: MODELS.map(String::from).to_vec(),
+            jobs: JOBS,
+            end_time: END_TIME,
+            out: None,
+            force: false,
+            set: Vec::new(),
+            start: Start::Hemisphere,
+        }
+    }
+}
+
 /// The initial drop of every case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Start {
     /// The 4.1 hemisphere of radius 1 mm (the paper's start, 90°).
     Hemisphere,
@@ -74,6 +87,17 @@ pub enum Start {
 }
 
 impl Start {
+    /// Every start, in the order `--start` lists them.
+    pub const ALL: [Start; 2] = [Start::Hemisphere, Start::Young];
+
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Start::Hemisphere => "hemisphere",
+            Start::Young => "young",
+        }
+    }
+
     /// The `[[geometry]]` table of the drop of Young angle `theta` [degrees] at spacing `l0`.
     fn geometry(self, theta: f64, l0: f64) -> String {
         match self {
@@ -182,12 +206,8 @@ pub fn scenario_text(model: &str, theta: f64, l0: f64, end_time: f64, start: Sta
 }
 
 /// Run the sweep; returns the cases in (model, angle) order.
-pub fn run_sweep(args: &SweepArgs) -> Result<(PathBuf, Vec<Case>)> {
-    let l0 = if args.coarse {
-        1.5e-4
-    } else {
-        args.l0.unwrap_or(1e-4)
-    };
+pub fn run_sweep(args: &SweepOptions) -> Result<(PathBuf, Vec<Case>)> {
+    let l0 = args.l0.unwrap_or(PAPER_L0);
     if !(l0 > 0.0 && l0 <= 5e-4) {
         bail!("--l0 must be in (0, 5e-4] m, got {l0}");
     }
@@ -368,21 +388,18 @@ mod tests {
     fn a_bad_override_stops_the_sweep_before_writing() {
         let out = std::env::temp_dir().join(format!("nureru-sweep-set-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&out);
-        let args = SweepArgs {
-            l0: None,
-            coarse: true,
+        let args = SweepOptions {
+            l0: Some(COARSE_L0),
             angles: vec![30.0],
             models: vec!["natsume".into()],
             jobs: 1,
             end_time: 0.01,
             out: Some(out.clone()),
-            force: false,
-            set: Vec::new(),
-            start: Start::Hemisphere,
+            ..SweepOptions::default()
         };
         // The sweep's error for `models` and one `--set`; nothing may have been written.
         let err = |models: &[&str], set: &str| {
-            let a = SweepArgs {
+            let a = SweepOptions {
                 models: models.iter().map(|m| m.to_string()).collect(),
                 set: vec![set.into()],
                 ..args.clone()
