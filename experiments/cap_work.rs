@@ -12,7 +12,7 @@
 //! (30), (31) and (35) sum over (liquid, solid or both, for each of F^s, F^l and F^sl), with
 //! and without the wall-normal projection of eq. (32), each with eq. (37) along F_i or along
 //! n^in with F_i·n^in (`(F.n)n`, its first line: `eq37_direction = "normal"`), and prints
-//! each one's preferred angles (METHOD A9 is `solid / liquid / solid`, projected, along F_i:
+//! each one's preferred angles (docs/method.md §11.4 is `solid / liquid / solid`, projected, along F_i:
 //! the `natsume` model). `dry-wet` does the same with F^s and F^sl each over all solid
 //! neighbours, the dry ones (outside the drop's base circle) or the wetted ones (under it),
 //! F^l over liquid, solid or both: a reading where the solid's energies can pull the contact

@@ -1,10 +1,10 @@
-//! The free-drop Laplace check of METHOD §12.4 / §12.7 test 2 and the relaxed-drop part of
+//! The free-drop Laplace check of docs/method.md §11.6 and the relaxed-drop part of
 //! the surface-tension calibration (`nureru calibrate`).
 //!
 //! The lattice-sphere factor k_cal (`natsume2022::calibration_factor`) makes the *static*
 //! surface force of a sphere equal to 2γ_l/R. In a run, the MPS projection turns only part of
 //! that force into pressure: surface particles are Dirichlet (P = 0) particles, so the force
-//! they carry is partly taken up by the collision model instead of the PPE. METHOD §12.4
+//! they carry is partly taken up by the collision model instead of the PPE. docs/method.md §11.6
 //! allows the calibration to be measured on a relaxed droplet instead; `[wetting]
 //! calibration_relaxed` is that second factor, measured once with [`free_drop`] on the
 //! R = 10 l0 drop at the default numerics and stored as [`RELAXED_FACTOR`].
@@ -32,7 +32,7 @@ pub struct FreeDrop {
     /// The calibration_relaxed the drop was run with.
     pub relaxed_factor: f64,
     /// Spurious currents at the end: root-mean-square and largest liquid speed [m/s]
-    /// (a drop at rest has none; METHOD §12.7 test 2 expects the drop to stay still).
+    /// (a drop at rest has none; docs/method.md §11.6 expects the drop to stay still).
     pub speed_rms_max: (f64, f64),
     /// The drop every `every` steps (empty when not asked for).
     pub series: Vec<Sample>,
@@ -130,7 +130,7 @@ pub fn reference_scenario(
 ) -> Result<Scenario, ScenarioError> {
     let text = format!(
         "name = \"free-drop\"\n\
-         description = \"free water drop of radius {radius_l0} l0 without gravity (METHOD 12.7 test 2)\"\n\
+         description = \"free water drop of radius {radius_l0} l0 without gravity (docs/method.md section 11.6)\"\n\
          [numerics]\nl0 = 1.0e-4\ndt = 1.0e-5\nsteps = {steps}\ngravity = [0.0, 0.0, 0.0]\n\
          [fluid]\nmaterial = \"water\"\n[wetting]\nmodel = \"natsume\"\nyoung_angle_deg = 90.0\n\
          [[geometry]]\ntype = \"sphere\"\ncenter = [0.0, 0.0, 0.0]\nradius = {:e}\n\

@@ -88,7 +88,7 @@ enum Command {
     Mesh(cli::mesh::MeshArgs),
     /// Render pictures (PNG, or an animated GIF) of a run's frames.
     Render(cli::render::RenderArgs),
-    /// Free water drop without gravity (METHOD §12.7 test 2): its core pressure against the
+    /// Free water drop without gravity (docs/method.md §11.6): its core pressure against the
     /// Laplace pressure 2γ/R, its roundness, and the `wetting.calibration_relaxed` that would
     /// make the two pressures agree.
     Calibrate {

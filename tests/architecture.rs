@@ -266,3 +266,20 @@ fn only_the_command_line_uses_clap() {
         assert!(!code(&text).contains("clap"), "{} uses clap", f.display());
     }
 }
+
+/// A clone explains itself: no source cites the method register kept outside the
+/// repository (`METHOD §…`); comments cite the paper's equations and docs/method.md.
+#[test]
+fn sources_cite_docs_method_not_the_outside_register() {
+    let mut files = Vec::new();
+    for root in roots() {
+        rust_files(&root, &mut files);
+    }
+    let mut cited = 0;
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(!text.contains("METHOD"), "{} cites METHOD", f.display());
+        cited += text.matches("docs/method.md §").count();
+    }
+    assert!(cited > 100, "{cited} citations of docs/method.md");
+}

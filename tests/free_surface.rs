@@ -1,4 +1,4 @@
-//! Free-surface detection on cubic-lattice configurations (METHOD §7.1.2, §7.1.3, §12.2):
+//! Free-surface detection on cubic-lattice configurations (docs/method.md §7, §11.3, §3):
 //! smallest eigenvalue of the moment matrix M (eq. 24, all neighbours, re = 2.1 l0) and
 //! Marrone's umbrella test (L11') with h = 1.05 l0 and h = l0.
 
@@ -105,7 +105,7 @@ fn bulk_moment_matrix_is_identity_and_edge_value_is_0_3610() {
         (m - nalgebra::Matrix3::identity()).norm() < 1e-12,
         "M = {m}"
     );
-    // METHOD §7.1.2 unit test: the edge gives 0.3610 (tau = 0 case of the Jacobi sweep).
+    // docs/method.md §11.3 unit test: the edge gives 0.3610 (tau = 0 case of the Jacobi sweep).
     let edge = Config::new(EDGE).lambda_min([0, 0, 0]);
     assert!((edge - 0.3610).abs() < 1e-4, "{edge}");
 }
@@ -249,7 +249,7 @@ fn dirichlet_combines_number_density_and_marrone() {
 
 #[test]
 fn liquid_on_a_solid_is_not_free_surface() {
-    // Liquid above z = 0, one wall layer at z = -1 and dummies below (METHOD §7.1.2: the
+    // Liquid above z = 0, one wall layer at z = -1 and dummies below (docs/method.md §11.3: the
     // free surface is the liquid–gas interface only, all neighbours count).
     let mut c = Config::new(BULK);
     for (k, idx) in c.kind.iter_mut().zip(&c.idx) {

@@ -1,4 +1,4 @@
-//! Initial particles built from scenarios (METHOD §10.1, §4.6): the paper's droplet set-up
+//! Initial particles built from scenarios (docs/method.md §13, §2): the paper's droplet set-up
 //! (2,222 liquid, 10,000 wall + 30,000 dummy), box counts with inclusive particle-centre
 //! extents, and tanks whose wall layer lies exactly one spacing from the fluid.
 

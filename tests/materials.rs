@@ -1,4 +1,4 @@
-//! Materials library and Kitazaki–Hata wetting quantities (METHOD eqs. 5, 28, 33, 40; §11, §12).
+//! Materials library and Kitazaki–Hata wetting quantities (eqs. 5, 28, 33, 40; docs/method.md §12).
 
 use nureru::models::kitazaki_hata1972::{
     Kind, SurfaceEnergy, Wetting, find, gamma_sl, library, spreading_work,
@@ -163,7 +163,7 @@ fn young_dupre_identities() {
         assert!((wa - gl * (1.0 + c)).abs() < 1e-12, "W_a {s:?}");
         assert!((ws - gl * (c - 1.0)).abs() < 1e-12, "W_s {s:?}");
     }
-    // METHOD §11 derived works.
+    // docs/method.md §12 derived works.
     let g = energy("glass");
     assert!((work_of_adhesion(&g, &wl) - 135.725).abs() < 1e-3);
     assert!((spreading_work(&energy("nylon"), &wl) - -50.1).abs() < 0.05);

@@ -1,4 +1,4 @@
-//! MPS operators against the lattice facts of METHOD §4.1–§4.3 and §12.2: weight values,
+//! MPS operators against the lattice facts of docs/method.md §3 and §8: weight values,
 //! lattice constants, first-order exactness of the Iribe–Nakaza gradient on a disordered
 //! lattice (and the lack of it for the plain Koshizuka–Oka gradient), exactness of the
 //! Laplacian and divergence on the perfect lattice, and flat-surface number densities.

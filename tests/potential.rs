@@ -1,4 +1,4 @@
-//! Lattice constants of the Kondo potential and of the proposed coefficients (METHOD §5.2,
+//! Lattice constants of the Kondo potential and of the proposed coefficients (docs/method.md §11.2,
 //! §7.1.1, §7.7, §12.2).
 
 use nureru::models::surface_tension::kondo2007::{PotentialConstants, g, phi};
@@ -61,7 +61,7 @@ fn water_coefficients_match_method_12_2() {
 }
 
 /// On a flat liquid layer the Kondo force pulls the surface particle into the liquid with
-/// C_ll α0 and leaves particles three layers down free of force (METHOD §12.2).
+/// C_ll α0 and leaves particles three layers down free of force (docs/method.md §3).
 #[test]
 fn kondo_force_on_a_flat_surface() {
     use nureru::models::surface_tension::kondo2007::KondoForce;
@@ -101,7 +101,7 @@ fn kondo_force_on_a_flat_surface() {
     assert!(deep.norm() < 1e-3 * top.norm(), "{deep:?}");
 }
 
-/// With a wetting model on, the capillary limit of METHOD §12.3 is checked (0.047 ms for
+/// With a wetting model on, the capillary limit of docs/method.md §15 is checked (0.047 ms for
 /// water at l0 = 0.1 mm) and an unknown model or eq. (37) direction, a Heaviside width of 0,
 /// or a key the model does not read, is refused with its key.
 #[test]

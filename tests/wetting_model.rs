@@ -1,4 +1,4 @@
-//! The `natsume` wetting model's pieces on perfect lattices (METHOD §7, §12.4, §12.7).
+//! The `natsume` wetting model's pieces on perfect lattices (docs/method.md §11).
 
 use nureru::kernel::LatticeConstants;
 use nureru::models::surface_tension::classify::{Classifier, Local, WetClass};
@@ -77,7 +77,7 @@ fn heaviside_matches_the_table_of_method_7_5() {
     }
 }
 
-/// METHOD §12.7 test 1: a flat liquid layer (8 layers on a 1 + 3 layer plate) gets no surface
+/// docs/method.md §11.5: a flat liquid layer (8 layers on a 1 + 3 layer plate) gets no surface
 /// force, and exactly its top layer is free surface (away from the lateral edges).
 #[test]
 fn flat_layer_is_neutral_and_only_its_top_layer_is_surface() {
@@ -147,7 +147,7 @@ fn flat_layer_is_neutral_and_only_its_top_layer_is_surface() {
     assert_eq!(checked, 8 * 8 * 8);
 }
 
-/// METHOD §7.5 / §12.7 test 3: α/α0 at the 56 contact-line particles of the 2,222-particle
+/// docs/method.md §11.4: α/α0 at the 56 contact-line particles of the 2,222-particle
 /// lattice hemisphere: mean 0.86 ± 0.02, each within 0.74–0.93.
 #[test]
 fn contact_line_alpha_of_the_paper_hemisphere() {

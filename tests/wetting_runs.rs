@@ -1,4 +1,4 @@
-//! Wetting runs at coarse resolution (METHOD §10.1, §12.4, §12.7): the Laplace pressure of a
+//! Wetting runs at coarse resolution (docs/method.md §13, §11.6): the Laplace pressure of a
 //! free drop and the equilibrium contact angles of the `natsume` model.
 
 use nureru::calibrate::{free_drop, reference_scenario};
@@ -72,8 +72,8 @@ fn nylon_coarse_reaches_its_young_angle_with_eq37_along_the_normal() {
     let _ = settles_near_young_with("nylon-coarse", &["wetting.eq37_direction=normal"]);
 }
 
-/// METHOD §12.7 test 2, first half: a free drop of R = 10 l0 without gravity shows 2γ/R in
-/// its core (±10 %) with the calibration on (lattice sphere × relaxed drop, METHOD §12.4).
+/// docs/method.md §11.6, first half: a free drop of R = 10 l0 without gravity shows 2γ/R in
+/// its core (±10 %) with the calibration on (lattice sphere × relaxed drop, docs/method.md §11.6).
 #[test]
 fn free_drop_shows_the_laplace_pressure() {
     let sc = reference_scenario(10.0, 2000, &[]).unwrap();
@@ -184,7 +184,7 @@ fn a_hydrophilic_kondo_drop_stays_above_the_wall() {
 /// density term is left out of the rows next to the free surface
 /// (`pressure.gamma_tm_near_surface = false`; measured θ/2 57.6°). Their number density falls
 /// short of n0 because the surface truncates their neighbourhood, and with the term (the
-/// default, METHOD §4.4 as written) that deficit pulls the surface layer in and the same drop
+/// default, docs/method.md §6 as written) that deficit pulls the surface layer in and the same drop
 /// settles at 73.6°.
 #[test]
 fn kondo_drop_without_the_surface_density_term_holds_its_angle() {

@@ -2,7 +2,7 @@
 //!
 //! Fluid shapes (box, sphere, ellipsoid, hemisphere, cap) select lattice points; solids
 //! (plate, tank) put `wall_layers` wall layers next to the fluid space and `dummy_layers`
-//! dummy layers behind them (METHOD §4.6), optionally rotated as a rigid body. Overlapping
+//! dummy layers behind them (docs/method.md §2), optionally rotated as a rigid body. Overlapping
 //! fluid shapes merge; fluid overlapping a solid is an error: each particle stands for a cube
 //! of side l0, and a fluid particle overlaps a solid particle when their max-norm (Chebyshev)
 //! distance, measured in the solid's own unrotated frame, is below l0 (an exact gap of l0 is
@@ -47,7 +47,7 @@ fn range(lo: f64, hi: f64, l0: f64) -> std::ops::RangeInclusive<i64> {
     ((lo / l0 - EPS).ceil() as i64)..=((hi / l0 + EPS).floor() as i64)
 }
 
-/// Lattice points inside a ball of radius `r` about `c` (strict, METHOD §10.1) with a filter.
+/// Lattice points inside a ball of radius `r` about `c` (strict, docs/method.md §13) with a filter.
 fn ball(c: Vec3, r: f64, l0: f64, keep: impl Fn(&Vec3) -> bool) -> Vec<Key> {
     let mut out = Vec::new();
     let rr = (r / l0) * (r / l0) - EPS;

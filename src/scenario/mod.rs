@@ -70,19 +70,19 @@ pub struct Numerics {
     /// Number of steps (one of `end_time`, `steps`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steps: Option<u64>,
-    /// Gradient/divergence radius in l0 (METHOD §2: 2.1).
+    /// Gradient/divergence radius in l0 (docs/method.md §3: 2.1).
     #[serde(default = "d_re_grad")]
     pub re_grad: f64,
     /// Laplacian radius in l0 (3.1).
     #[serde(default = "d_re_lap")]
     pub re_lap: f64,
-    /// Number-density radius in l0 (2.1, METHOD A29).
+    /// Number-density radius in l0 (2.1, docs/method.md §3).
     #[serde(default = "d_re_grad")]
     pub re_nd: f64,
-    /// Gravity [m/s²] (METHOD §2: (0, 0, -9.81)).
+    /// Gravity [m/s²] (docs/method.md §3: (0, 0, -9.81)).
     #[serde(default = "d_gravity")]
     pub gravity: [f64; 3],
-    /// Largest admissible Courant number u dt / l0 (METHOD §9.1 step 8: 0.2).
+    /// Largest admissible Courant number u dt / l0 (docs/method.md §4 step 8: 0.2).
     #[serde(default = "d_courant")]
     pub courant_max: f64,
     /// Velocity scale for the Courant check [m/s]; default from gravity and fluid height.
@@ -131,7 +131,7 @@ pub struct Material {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface_tension: Option<f64>,
     /// Kitazaki–Hata components [dispersion, dipole, hydrogen bond] of the surface free
-    /// energy [N/m] (METHOD eq. 40); solids need them for the wetting models.
+    /// energy [N/m] (eq. 40); solids need them for the wetting models.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface_energy: Option<[f64; 3]>,
     /// Where the values come from.
@@ -178,7 +178,7 @@ pub enum Geometry {
         /// Semi-axes along x, y and z [m].
         semi_axes: [f64; 3],
     },
-    /// Fluid hemisphere on a plane: `|p - c| < radius` and `p.z ≥ c.z` (METHOD §10.1: 2,222
+    /// Fluid hemisphere on a plane: `|p - c| < radius` and `p.z ≥ c.z` (docs/method.md §13: 2,222
     /// particles for radius 10 l0 centred on a lattice point).
     Hemisphere {
         /// Centre of the flat face (on the first liquid layer) [m].

@@ -18,7 +18,7 @@ pub struct WettingSpec {
     /// solid (`nureru materials`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub solid: Option<String>,
-    /// Instead of `solid`: the purely dispersive synthetic solid of METHOD §12.6 whose Young
+    /// Instead of `solid`: the purely dispersive synthetic solid of docs/method.md §12 whose Young
     /// angle with the liquid is this [degrees].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub young_angle_deg: Option<f64>,

@@ -1,6 +1,6 @@
 //! The physics core of nureru (濡れる): MPS particles, the weight function and lattice
 //! constants, neighbour search, the discrete operators, free-surface detection, the pressure
-//! step, the surface-tension and wetting models, and the time step of METHOD §9.1.
+//! step, the surface-tension and wetting models, and the time step of docs/method.md §4.
 //!
 //! It reads no scenario file and writes no output: the `nureru` crate builds a
 //! [`step::Setup`] from a scenario and runs it. Modules are layered, bottom first

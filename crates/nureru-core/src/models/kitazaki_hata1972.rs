@@ -1,22 +1,22 @@
 //! Materials library with three-component (Kitazaki–Hata 1972) surface free energies.
 //!
 //! Every interfacial quantity is derived from the dispersion / dipole / hydrogen-bond
-//! components of METHOD §10.1 Table 3; the totals printed in the paper's Table 2 are never
-//! used directly (they are inconsistent for nylon, METHOD §11).
+//! components of the paper's Table 3 (docs/method.md §12); the totals printed in the paper's Table 2 are never
+//! used directly (they are inconsistent for nylon, docs/method.md §12).
 //!
-//! - γ_sl by Kitazaki–Hata, METHOD eq. (40);
+//! - γ_sl by Kitazaki–Hata, eq. (40);
 //! - the Young contact angle from eq. (5), cos θ = (γ_s − γ_sl) / γ_l;
 //! - the work of adhesion W_a, eq. (28), and the spreading work W_s, eq. (33);
-//! - purely dispersive synthetic solids for the 30–150° sweep, METHOD §12.6.
+//! - purely dispersive synthetic solids for the 30–150° sweep, docs/method.md §12.
 //!
 //! All surface energies are in mJ/m² (numerically equal to mN/m).
 
 use serde::Serialize;
 use serde::ser::SerializeStruct;
 
-/// Surface free energy split into Kitazaki–Hata components [mJ/m²] (METHOD eq. 40).
+/// Surface free energy split into Kitazaki–Hata components [mJ/m²] (eq. 40).
 ///
-/// Components must be finite and non-negative; the total is their sum (METHOD §7.7).
+/// Components must be finite and non-negative; the total is their sum (docs/method.md §12).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfaceEnergy {
     /// Dispersion component γ^d.
@@ -37,7 +37,7 @@ impl SurfaceEnergy {
         }
     }
 
-    /// Total surface free energy γ = γ^d + γ^p + γ^h [mJ/m²] (METHOD §7.7).
+    /// Total surface free energy γ = γ^d + γ^p + γ^h [mJ/m²] (docs/method.md §12).
     pub fn total(&self) -> f64 {
         self.dispersion + self.dipole + self.hydrogen
     }
@@ -83,13 +83,13 @@ pub struct MaterialEntry {
     /// Surface free energy components [mJ/m²].
     pub energy: SurfaceEnergy,
     /// Density [kg/m³]: the liquid density, or the structure density ρ^S of a deformable solid
-    /// (lotus leaf, METHOD Table 5). `None` for rigid solids.
+    /// (lotus leaf, the paper's Table 5). `None` for rigid solids.
     pub density: Option<f64>,
     /// Dynamic viscosity μ [Pa s] (liquids only).
     pub viscosity: Option<f64>,
-    /// Young's modulus E^S [Pa] of a deformable solid (METHOD Table 5).
+    /// Young's modulus E^S [Pa] of a deformable solid (the paper's Table 5).
     pub youngs_modulus: Option<f64>,
-    /// Poisson's ratio ν^S of a deformable solid (METHOD Table 5).
+    /// Poisson's ratio ν^S of a deformable solid (the paper's Table 5).
     pub poisson_ratio: Option<f64>,
     /// Where the values come from.
     pub source: &'static str,
@@ -97,7 +97,7 @@ pub struct MaterialEntry {
     pub note: Option<&'static str>,
 }
 
-/// The built-in materials: water and the paper's solids (METHOD §10.1 Tables 2–3, §10.2
+/// The built-in materials: water and the paper's solids (the paper's Tables 2–3 and 5, docs/method.md §12
 /// Table 5), and two probe liquids of surface-energy measurements.
 pub fn library() -> Vec<MaterialEntry> {
     vec![
@@ -109,10 +109,10 @@ pub fn library() -> Vec<MaterialEntry> {
             viscosity: Some(1.0e-3),
             youngs_modulus: None,
             poisson_ratio: None,
-            source: "paper Table 3 (components); rho, mu paper section 4.1 (METHOD 10.1)",
+            source: "paper Table 3 (components); rho, mu paper section 4.1 (docs/method.md section 13)",
             note: Some(
                 "gamma_l = 72.8 from the components; Table 2's 72.9 is a typo (Table 5 and \
-                 the paper's own gamma_sl values need 72.8, METHOD 11)",
+                 the paper's own gamma_sl values need 72.8, docs/method.md section 12)",
             ),
         },
         MaterialEntry {
@@ -167,7 +167,7 @@ pub fn library() -> Vec<MaterialEntry> {
             note: Some(
                 "paper Table 2 gives gamma_s = 24.4 and gamma_sl = 43.9, inconsistent with the \
                  Table-3 components (sum 46.5); nureru derives everything from the components, \
-                 giving theta = 71.8 deg (paper: 71 deg), METHOD 11",
+                 giving theta = 71.8 deg (paper: 71 deg), docs/method.md section 12",
             ),
         },
         MaterialEntry {
@@ -208,16 +208,16 @@ pub fn find(name: &str) -> Option<MaterialEntry> {
     library().into_iter().find(|m| m.name == key)
 }
 
-/// Solid–liquid interfacial free energy by Kitazaki–Hata, METHOD eq. (40):
+/// Solid–liquid interfacial free energy by Kitazaki–Hata, eq. (40):
 /// γ_sl = γ_s + γ_l − 2√(γ_s^d γ_l^d) − 2√(γ_s^p γ_l^p) − 2√(γ_s^h γ_l^h) [mJ/m²].
 pub fn gamma_sl(solid: &SurfaceEnergy, liquid: &SurfaceEnergy) -> f64 {
     solid.total() + liquid.total() - 2.0 * solid.geometric_cross(liquid)
 }
 
-/// cos θ of Young's equation, METHOD eq. (5): cos θ = (γ_s − γ_sl) / γ_l, with γ_sl from eq. (40).
+/// cos θ of Young's equation, eq. (5): cos θ = (γ_s − γ_sl) / γ_l, with γ_sl from eq. (40).
 ///
 /// Not clamped: a value above 1 means complete wetting, below −1 non-wetting (see [`Wetting`]).
-/// With eq. (40) this equals W_a/γ_l − 1 = 2 Σ√(γ_s^c γ_l^c)/γ_l − 1 (METHOD §11).
+/// With eq. (40) this equals W_a/γ_l − 1 = 2 Σ√(γ_s^c γ_l^c)/γ_l − 1 (docs/method.md §12).
 pub fn young_cos(solid: &SurfaceEnergy, liquid: &SurfaceEnergy) -> f64 {
     (solid.total() - gamma_sl(solid, liquid)) / liquid.total()
 }
@@ -265,19 +265,19 @@ pub fn wetting(solid: &SurfaceEnergy, liquid: &SurfaceEnergy) -> Wetting {
     Wetting::from_cos(young_cos(solid, liquid))
 }
 
-/// Work of adhesion (Dupré), METHOD eq. (28): W_a = γ_s + γ_l − γ_sl [mJ/m²].
+/// Work of adhesion (Dupré), eq. (28): W_a = γ_s + γ_l − γ_sl [mJ/m²].
 /// Equals γ_l (1 + cos θ), eq. (29).
 pub fn work_of_adhesion(solid: &SurfaceEnergy, liquid: &SurfaceEnergy) -> f64 {
     solid.total() + liquid.total() - gamma_sl(solid, liquid)
 }
 
-/// Spreading work, METHOD eq. (33): W_s = γ_s − γ_l − γ_sl [mJ/m²].
+/// Spreading work, eq. (33): W_s = γ_s − γ_l − γ_sl [mJ/m²].
 /// Equals γ_l (cos θ − 1), eq. (34).
 pub fn spreading_work(solid: &SurfaceEnergy, liquid: &SurfaceEnergy) -> f64 {
     solid.total() - liquid.total() - gamma_sl(solid, liquid)
 }
 
-/// Purely dispersive solid giving Young angle `theta_deg` with `liquid`, METHOD §12.6:
+/// Purely dispersive solid giving Young angle `theta_deg` with `liquid`, docs/method.md §12:
 /// γ_s = γ_s^d = [γ_l (1 + cos θ)]² / (4 γ_l^d), γ_s^p = γ_s^h = 0.
 ///
 /// With eq. (40) this gives γ_s − γ_sl = γ_l cos θ exactly (eq. 5).
@@ -428,7 +428,7 @@ pub fn render_text(r: &MaterialsReport) -> String {
     }
     let _ = writeln!(
         out,
-        "\n(mJ/m^2; gamma_sl eq. 40, Young angle eq. 5, W_a eq. 28, W_s eq. 33 of METHOD.md)"
+        "\n(mJ/m^2; gamma_sl eq. 40, Young angle eq. 5, W_a eq. 28, W_s eq. 33; docs/method.md section 12)"
     );
     let _ = writeln!(out, "\nsources and notes:");
     for m in &r.materials {

@@ -2,7 +2,7 @@
 //!
 //! The surface-tension / wetting models (Kondo 2007 potential, Ishii–Sugii 2012, the
 //! proposed `natsume` wetting) implement [`SurfaceForce`] and are added to the step's
-//! surface-tension stage (METHOD §9.1 step 2).
+//! surface-tension stage (docs/method.md §4 step 2).
 
 pub mod kitazaki_hata1972;
 pub mod surface_tension;
@@ -30,7 +30,7 @@ pub struct SurfaceContext<'a> {
     pub id: &'a [u32],
 }
 
-/// A force per unit volume on liquid particles, evaluated explicitly at r^k (METHOD §9.1).
+/// A force per unit volume on liquid particles, evaluated explicitly at r^k (docs/method.md §4).
 pub trait SurfaceForce: Send + Sync {
     /// Add the acceleration F^surf_i / ρ of every fluid particle i to `acc[i]`.
     fn accumulate(&self, ctx: &SurfaceContext, acc: &mut [Vec3]) -> SurfaceReport;
@@ -50,11 +50,11 @@ pub trait SurfaceForce: Send + Sync {
 /// model does not classify).
 #[derive(Debug, Clone, Default)]
 pub struct SurfaceReport {
-    /// Wetting class (METHOD §7.2).
+    /// Wetting class (docs/method.md §11.3).
     pub class: Vec<surface_tension::classify::WetClass>,
     /// α/α0 = |F^l|/|F^l|^flat (eqs. 23, 39).
     pub alpha_ratio: Vec<f64>,
-    /// Inner particles whose predicted velocity is the wall's (V-pred, METHOD A12).
+    /// Inner particles whose predicted velocity is the wall's (V-pred, docs/method.md §11.3).
     pub pinned: Vec<bool>,
     /// Particles whose `<sin φ>` of eq. (37) was clamped.
     pub clamped: usize,

@@ -9,7 +9,7 @@
 //! over moving particles k only). The solve makes `D(u^{k+1}) = s` on the rows, and since
 //! the gradient is the divergence's adjoint the pressure does no net work on a field that
 //! meets the constraints: the drop can rest. It replaces the paper's Laplacian PPE (L4) and
-//! the difference gradient (L2, I2) of METHOD §3; the weight (4) and the number density (L1)
+//! the difference gradient (L2, I2) of docs/method.md §3; the weight (4) and the number density (L1)
 //! are the paper's.
 
 use crate::kernel::LatticeConstants;

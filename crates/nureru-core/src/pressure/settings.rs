@@ -23,7 +23,7 @@ pub enum GradientForm {
     Consistent,
 }
 
-/// `[pressure]`: PPE (METHOD §4.4, §4.5) and PCG.
+/// `[pressure]`: PPE (docs/method.md §6, §7) and PCG.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PressureParams {
@@ -34,11 +34,11 @@ pub struct PressureParams {
     pub tolerance: f64,
     /// Iteration cap of PCG.
     pub max_iterations: u32,
-    /// Tanaka–Masunaga relaxation γ_TM (METHOD A21: 0.05).
+    /// Tanaka–Masunaga relaxation γ_TM (docs/method.md §6: 0.05).
     pub gamma_tm: f64,
     /// Keep the γ_TM density-error term of eq. (L7) on rows with a free-surface (Dirichlet)
     /// liquid neighbour, where n^k < n0 comes from the truncated neighbourhood rather than
-    /// from expansion (true: METHOD §4.4 as written; false leaves it out there).
+    /// from expansion (true: docs/method.md §6 as written; false leaves it out there).
     pub gamma_tm_near_surface: bool,
     /// Quasi-compressibility α [1/Pa] (4.5e-10).
     pub compressibility: f64,
@@ -48,9 +48,9 @@ pub struct PressureParams {
     pub marrone: bool,
     /// Below `beta_low · n0` a particle is Dirichlet whatever Marrone's test says (0 = off).
     pub beta_low: f64,
-    /// Marrone scan radius h in l0 (METHOD A19: 1.05).
+    /// Marrone scan radius h in l0 (docs/method.md §7: 1.05).
     pub marrone_h: f64,
-    /// Clip negative pressures to 0 after the solve (METHOD §4.4).
+    /// Clip negative pressures to 0 after the solve (docs/method.md §6).
     pub clip_negative: bool,
     /// Monaghan repulsion for negative pressures ε₋ (I2: 0.2).
     pub monaghan_eps_neg: f64,

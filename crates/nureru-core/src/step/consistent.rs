@@ -1,4 +1,4 @@
-//! Steps 5–6 of METHOD §9.1 with the consistent projection (`pressure.gradient_form =
+//! Steps 5–6 of docs/method.md §4 with the consistent projection (`pressure.gradient_form =
 //! "consistent"`, `crate::pressure::projection`, docs/resting-drop.md): rows are the liquid
 //! particles that are not Dirichlet (I3); the source is Tanaka–Masunaga's γ(n^k − n0)/n0 term
 //! (L4) in the projection's units minus the divergence of u*; a wall particle enters through

@@ -1,4 +1,4 @@
-//! The simulation state and one time step, in the order of METHOD §9.1:
+//! The simulation state and one time step, in the order of docs/method.md §4:
 //! neighbours → surface-tension stage → explicit predictor → number density and free
 //! surface at r* → PPE → pressure correction → diagnostics.
 
@@ -166,7 +166,7 @@ impl Simulation {
         PpeSystem { a, b, x0 }
     }
 
-    /// Advance one time step (METHOD §9.1). On divergence the state of the start of the
+    /// Advance one time step (docs/method.md §4). On divergence the state of the start of the
     /// step is restored and an error returned.
     ///
     /// The step runs on a worker of the current rayon pool (inline if the caller is one
@@ -387,7 +387,7 @@ impl Simulation {
     }
 
     /// Step 3: `u* = u + dt (ν lap u + g + F^surf/ρ)` (L8), then `r* = r + dt u*`; pinned
-    /// inner particles get the wall's velocity (0, fixed plate) instead (V-pred, METHOD A12).
+    /// inner particles get the wall's velocity (0, fixed plate) instead (V-pred, docs/method.md §11.3).
     /// Returns the kinetic energy the predictor and the collisions added [J].
     fn predict(&mut self, dt: f64) -> [f64; 2] {
         let nf = self.particles.n_fluid();

@@ -1,5 +1,5 @@
 //! `adhesion`, a wetting model driven by surface energies: Kondo, Koshizuka & Takimoto's
-//! (2007) inter-particle potential (eqs. 7–8, (L9)–(L10), docs/method.md §5.2) whose
+//! (2007) inter-particle potential (eqs. 7–8, (L9)–(L10), docs/method.md §11.2) whose
 //! liquid–solid coefficient comes, particle by particle, from the work of adhesion of the
 //! particle's own material instead of a prescribed angle.
 //!

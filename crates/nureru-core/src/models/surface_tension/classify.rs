@@ -1,6 +1,6 @@
 //! Free-surface particles for surface tension and the wetting classification,
-//! METHOD §7.1 (eq. 23, eigenvalue test of eqs. 24–27, Marrone umbrella) and §7.2 (Fig. 2):
-//! target / inner / outer / bulk. Evaluated explicitly at r^k (METHOD §9.1 steps 2a–2c).
+//! docs/method.md §11.3 (eq. 23, eigenvalue test of eqs. 24–27, Marrone umbrella) (the paper's Fig. 2):
+//! target / inner / outer / bulk. Evaluated explicitly at r^k (docs/method.md §4 steps 2a–2c).
 //!
 //! Everything a wetting model needs per liquid particle comes out of one pass over the
 //! 3.1 l0 list: the cohesive sums S_l (liquid) and S_w (solid) of (I4), the wall normal of
@@ -13,7 +13,7 @@ use crate::operators::{Among, Cloud, min_eigenvalue, moment_matrix};
 use crate::particles::{Kind, Vec3};
 use rayon::prelude::*;
 
-/// Wetting class of a liquid particle (METHOD §7.2). The codes are written to the frames.
+/// Wetting class of a liquid particle (docs/method.md §11.3). The codes are written to the frames.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum WetClass {
     /// Neither free surface nor near a wall: no surface force.
@@ -46,11 +46,11 @@ pub struct Classifier {
     pub l0: f64,
     /// Potential radius r_e^st (3.1 l0).
     pub re_st: f64,
-    /// |F^l|^flat / C^l = α0 [m²] on the lattice (METHOD §7.1.1, computed, not hard-coded).
+    /// |F^l|^flat / C^l = α0 [m²] on the lattice (docs/method.md §11.3, computed, not hard-coded).
     pub alpha0: f64,
     /// η of eq. (23) (0.2).
     pub eta: f64,
-    /// β1, β2 of the eigenvalue test (0.2, 0.8; METHOD A30).
+    /// β1, β2 of the eigenvalue test (0.2, 0.8; docs/method.md §11.3).
     pub beta1: f64,
     /// See `beta1`.
     pub beta2: f64,

@@ -1,6 +1,6 @@
-//! Ishii & Sugii (2012) surface-tension force, METHOD eq. (37):
+//! Ishii & Sugii (2012) surface-tension force, eq. (37):
 //! `F_i^surf = S_i (d/V0) [1 / ((1/N) Σ_j sin φ_ij) − 1] F_i`,
-//! with the readings of METHOD §7.6 (A15, A16): φ_ij is the angle between n_i^in and the
+//! with the readings of docs/method.md §11.5 (A15, A16): φ_ij is the angle between n_i^in and the
 //! direction e_ij to neighbour j, the sum runs over the N free-surface liquid neighbours
 //! within r_e^st, `S_i = sign(Σ_j (r_j − r_i)·n_i^in)` (+1 convex, +1 when the sum is 0),
 //! V0 = l0³ and `<sin φ>` is clamped at 0.5 (bracket ≤ 1), the clamped particles counted.
@@ -11,7 +11,7 @@ use crate::operators::Cloud;
 use crate::particles::Vec3;
 use rayon::prelude::*;
 
-/// Lower clamp of `<sin φ>` (METHOD §7.6: pinching necks, touching drops).
+/// Lower clamp of `<sin φ>` (docs/method.md §11.5: pinching necks, touching drops).
 pub const MIN_MEAN_SIN: f64 = 0.5;
 
 /// The scalar factor of eq. (37) for one surface particle.

@@ -1,5 +1,5 @@
-//! Kondo, Koshizuka & Takimoto (2007) inter-particle potential, METHOD eqs. (7)–(8), (L9)–(L10),
-//! in the cohesive orientation of (I4), and the lattice constants of METHOD §7.7 and §12.2
+//! Kondo, Koshizuka & Takimoto (2007) inter-particle potential, eqs. (7)–(8), (L9)–(L10),
+//! in the cohesive orientation of (I4), and the lattice constants of docs/method.md §11.1, §11.6 and §3
 //! that turn surface free energies into potential coefficients.
 //!
 //! All sums run over a perfect cubic lattice of spacing l0 and are computed, not hard-coded.
@@ -49,7 +49,7 @@ pub fn cohesive_sum(offsets: &[Vec3], l0: f64, re: f64) -> Vec3 {
         .sum()
 }
 
-/// Constants of the potential on the cubic lattice for one radius (METHOD §12.2).
+/// Constants of the potential on the cubic lattice for one radius (docs/method.md §3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PotentialConstants {
     /// α0 = |Σ g e| of a surface particle of the flat half-space z ≤ 0 [m²] (|F^l|^flat / C^l).
@@ -63,7 +63,7 @@ pub struct PotentialConstants {
 }
 
 impl PotentialConstants {
-    /// Lattice sums for spacing `l0` and potential radius `re` (METHOD: 3.1 l0).
+    /// Lattice sums for spacing `l0` and potential radius `re` (docs/method.md §11.1: 3.1 l0).
     pub fn compute(l0: f64, re: f64) -> Self {
         let half = lattice(l0, re, |_, _, k| k <= 0);
         let s = cohesive_sum(&half, l0, re);
@@ -116,7 +116,7 @@ impl PotentialConstants {
         gamma_k / (l0 * (self.t_n - self.t_e))
     }
 
-    /// |F^l| / α0 of a particle with `depth` liquid layers above it (METHOD §7.1.1).
+    /// |F^l| / α0 of a particle with `depth` liquid layers above it (docs/method.md §11.3).
     pub fn depth_ratio(&self, depth: i64, l0: f64, re: f64) -> f64 {
         let below = lattice(l0, re, |_, _, k| k <= depth);
         cohesive_sum(&below, l0, re).norm() / self.alpha0
@@ -170,7 +170,7 @@ impl KondoParams {
     }
 }
 
-/// Kondo's potential-force surface tension with a prescribed contact angle, METHOD §5.2
+/// Kondo's potential-force surface tension with a prescribed contact angle, docs/method.md §11.2
 /// (the paper's baseline): on every liquid particle
 /// `F_i = C_ll Σ_{liquid j} g e_ij + C_sl Σ_{solid j} g e_ij` (eqs. 6–8 with (I4)), in N; the
 /// acceleration is `F_i / (ρ l0³)`.

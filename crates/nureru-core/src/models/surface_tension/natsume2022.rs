@@ -1,17 +1,17 @@
-//! The proposed wettability model of Natsume, Oishi, Oshima & Mukai (the paper METHOD.md
+//! The proposed wettability model of Natsume, Oishi, Oshima & Mukai (the paper this repository
 //! implements; about 2021–22), model name `natsume`: adhesional wetting (eqs. 28–32),
 //! spreading wetting (33–35), the approximate Heaviside on α/α0 (38–39, I8), their
-//! combination (36), inserted into the Ishii–Sugii force (37). METHOD §7, §9.1 step 2.
+//! combination (36), inserted into the Ishii–Sugii force (37). docs/method.md §11, §4 step 2.
 //!
-//! Readings (METHOD register): A1/I4 cohesive orientation; A9 F^l over liquid neighbours,
+//! Readings (register codes, looked up in docs/method.md §16): A1/I4 cohesive orientation; A9 F^l over liquid neighbours,
 //! F^s and F^sl over solid neighbours; A10 wall normal by (I7); A11 r_wn = 3.1 l0; A12
 //! V-pred pinning with its own radius r_pin; A13/A14 x = α/α0 − Dx/2, H = 0 for α ≥ Dx α0;
 //! A15/A16 eq. (37) as in [`super::ishii_sugii2012`]; A17 C^k = γ_k/(l0 (T_n − T_e)) (I9).
-//! Eq. (37) multiplies the target's vector F_i of eq. (36) (its second line, METHOD §7.6);
+//! Eq. (37) multiplies the target's vector F_i of eq. (36) (its second line, docs/method.md §11.5);
 //! `eq37_direction = "normal"` switches to its first line, along n^in with F_i · n^in
 //! (docs/natsume.md: it settles every drop of the sweep and gets 70–140° right, but
 //! hydrophilic drops do not spread).
-//! The optional calibration factor k_cal of METHOD §12.4 multiplies every C^k; it is measured
+//! The optional calibration factor k_cal of docs/method.md §11.6 multiplies every C^k; it is measured
 //! once on the reference lattice sphere by [`calibration_factor`], never per scenario, and
 //! multiplied by the relaxed-drop factor of `nureru::calibrate`.
 
@@ -69,7 +69,7 @@ pub enum Eq37Direction {
     Normal,
 }
 
-/// `[wetting] model = "natsume"`: its keys (lengths in l0; defaults from METHOD §9.2).
+/// `[wetting] model = "natsume"`: its keys (lengths in l0; defaults from docs/method.md §4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NatsumeParams {
@@ -83,17 +83,17 @@ pub struct NatsumeParams {
     pub beta2: f64,
     /// Marrone scan radius h [l0] (1.05).
     pub marrone_h: f64,
-    /// Wall-neighbour radius r_wn [l0] (3.1, METHOD A11).
+    /// Wall-neighbour radius r_wn [l0] (3.1, docs/method.md §11.3).
     pub r_wn: f64,
-    /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred, METHOD
-    /// A12); 0 switches pinning off.
+    /// Inner particles within r_pin [l0] of a solid move with the wall (V-pred,
+    /// docs/method.md §11.3); 0 switches pinning off.
     pub r_pin: f64,
     /// Width Dx of the Heaviside of eq. (38) (0.75, I8).
     pub heaviside_width: f64,
-    /// Multiply every C^k by the calibration factor k_cal of METHOD §12.4 so that a free
+    /// Multiply every C^k by the calibration factor k_cal of docs/method.md §11.6 so that a free
     /// drop shows the physical Laplace pressure (false: the paper's literal scale).
     pub calibrate: bool,
-    /// With `calibrate`: the relaxed-drop factor of METHOD §12.4 on top of the lattice-sphere
+    /// With `calibrate`: the relaxed-drop factor of docs/method.md §11.6 on top of the lattice-sphere
     /// k_cal (the part of the surface force the MPS projection does not turn into pressure;
     /// measured by `nureru calibrate`, default [`RELAXED_FACTOR`]; 1 = the static
     /// lattice-sphere calibration only).
@@ -255,7 +255,7 @@ impl NatsumeForce {
         let l0 = classifier.l0;
         let pc = PotentialConstants::compute(l0, classifier.re_st);
         classifier.alpha0 = pc.alpha0;
-        // METHOD §12.4: the lattice-sphere factor, times the relaxed-drop factor
+        // docs/method.md §11.6: the lattice-sphere factor, times the relaxed-drop factor
         // (`nureru::calibrate`) when calibration is on.
         let k_cal = calibrate.map_or(1.0, |relaxed| relaxed * calibration_factor(&classifier));
         Self {
@@ -354,12 +354,12 @@ impl SurfaceForce for NatsumeForce {
 /// `[wetting]` keys. It multiplies the lattice-sphere k_cal (docs/method.md §11.6).
 pub const RELAXED_FACTOR: f64 = 1.79;
 
-/// Radius of the reference lattice sphere of METHOD §12.4, in l0.
+/// Radius of the reference lattice sphere of docs/method.md §11.6, in l0.
 pub const REFERENCE_SPHERE_RADIUS: f64 = 10.0;
 
 /// k_cal = 2γ_l / (R p_eff) on the reference lattice sphere (lattice points with |x| < 10 l0,
 /// no wall, static), with `p_eff = Σ_surface (F^surf_i · n^in_i) V0 / (4π R²)` and R the
-/// volume-equivalent radius (METHOD §7.6, §12.4). A pure lattice number: it does not depend
+/// volume-equivalent radius (docs/method.md §11.5, §11.6). A pure lattice number: it does not depend
 /// on l0 or γ_l, only on the detection parameters.
 pub fn calibration_factor(classifier: &Classifier) -> f64 {
     let mut cl = *classifier;

@@ -2,11 +2,11 @@
 //! *want* on a lattice drop, before any dynamics (no time step, pressure, pinning or noise)?
 //!
 //! A lattice spherical cap of angle θ (the volume of a hemisphere of radius R, R = 10 l0 for
-//! METHOD §10.1's drop, standing on the wall plane) sits on a flat plate (1 wall + 3 dummy layers). The
+//! docs/method.md §13's drop, standing on the wall plane) sits on a flat plate (1 wall + 3 dummy layers). The
 //! volume-preserving spreading mode `x → (s x, s y, z / s²)` about the wall plane (half-way
 //! between the wall's top layer and the first liquid layer) has the velocity field
 //! `v = (x, y, −2 z)`, which is divergence-free: a pressure does no work on it. For a
-//! continuous cap, the surface energy γ_l (A_lg − cos θ_Y A_sl) (Young, METHOD eq. 5) gives
+//! continuous cap, the surface energy γ_l (A_lg − cos θ_Y A_sl) (Young, eq. 5) gives
 //! `dA_sl/ds = 2π a²` and `dA_lg/ds = ∫ (3 n_z² − 1) dA = 2π a² cos θ` at s = 1, so the
 //! virtual work of the surface forces is
 //!
@@ -27,7 +27,7 @@ use crate::models::kitazaki_hata1972::{find, gamma_sl, synthetic_dispersive_soli
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
 
-/// Radius of METHOD §10.1's hemisphere at the paper's resolution [l0].
+/// Radius of docs/method.md §13's hemisphere at the paper's resolution [l0].
 pub const REFERENCE_RADIUS: f64 = 10.0;
 
 /// Cap angles the preferred angle is searched over: 20°, 30°, …, 160°.
@@ -69,7 +69,7 @@ pub struct CapOnPlate {
 
 /// Lattice points k ≥ 0 inside the cap of angle `theta_deg` with the volume of a hemisphere
 /// of radius `radius` [l0], standing on the wall plane z = −½ (centre at z = −½ − R cos θ).
-/// Each point is the centre of an l0³ cell, so the count is the volume. (METHOD §7.5 puts
+/// Each point is the centre of an l0³ cell, so the count is the volume. (docs/method.md §11.4 puts
 /// the base plane at k = 0, which adds half a layer: 22 % more particles at 30°.)
 pub fn lattice_cap(theta_deg: f64, radius: f64) -> Vec<Vec3> {
     let volume = 2.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
@@ -145,7 +145,7 @@ impl CapOnPlate {
     }
 
     /// Forces [γ_l l0] of the `natsume` model with γ_l = 1 on the synthetic dispersive solid
-    /// of Young angle `young_deg` (METHOD §12.6, with water's dispersion share), the
+    /// of Young angle `young_deg` (docs/method.md §12, with water's dispersion share), the
     /// Heaviside width of `spec`, scaled by the static lattice-sphere calibration only
     /// (`calibration_relaxed` is a dynamic factor; a common scale does not move the
     /// preferred angle).
@@ -218,7 +218,7 @@ impl CapOnPlate {
 }
 
 /// γ_l = 1, γ_s and γ_sl (in units of water's γ_l) of the synthetic dispersive solid of
-/// Young angle `young_deg` against water (METHOD §12.6, eq. 40).
+/// Young angle `young_deg` against water (docs/method.md §12, eq. 40).
 pub fn synthetic_energies(young_deg: f64) -> Energies {
     let water = find("water")
         .expect("water is in the built-in library")
