@@ -94,17 +94,26 @@ fn bench_wetting(c: &mut Criterion) {
     let mut g = c.benchmark_group("glass-paper");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     // `natsume-skin0` searches the cells every step (no Verlet candidates): the same-run
-    // baseline of `numerics.neighbour_skin`.
-    for (label, model, skin) in [
-        ("kondo", "kondo", "0.4"),
-        ("adhesion", "adhesion", "0.4"),
-        ("natsume", "natsume", "0.4"),
-        ("natsume-skin0", "natsume", "0"),
+    // baseline of `numerics.neighbour_skin`. `adhesion-consistent` is the adhesion model on
+    // the core its scenarios use (`adhesion-glass-coarse`).
+    let consistent: &[&str] = &[
+        "pressure.gradient_form=\"consistent\"",
+        "pressure.clip_negative=false",
+        "pressure.tolerance=1e-3",
+    ];
+    for (label, model, skin, core) in [
+        ("kondo", "kondo", "0.4", &[][..]),
+        ("adhesion", "adhesion", "0.4", &[][..]),
+        ("adhesion-consistent", "adhesion", "0.4", consistent),
+        ("natsume", "natsume", "0.4", &[][..]),
+        ("natsume-skin0", "natsume", "0", &[][..]),
     ] {
         let m = format!("wetting.model=\"{model}\"");
         let s = format!("numerics.neighbour_skin={skin}");
+        let mut set = vec![m.as_str(), s.as_str()];
+        set.extend_from_slice(core);
         let start = || {
-            let mut sim = case("glass", &[&m, &s]);
+            let mut sim = case("glass", &set);
             for _ in 0..45 {
                 sim.step().expect("stable warm-up");
             }
