@@ -98,6 +98,19 @@ impl WettingModel {
             .collect()
     }
 
+    /// The `[pressure]` keys (TOML lines) of the core the model's sweep cases run on; empty
+    /// for the default core. `adhesion` runs on the consistent core, where its drops rest
+    /// (docs/resting-drop.md); on the default core they boil and are pulled toward 90°
+    /// (docs/wetting.md). Its built-in scenarios set the same keys.
+    pub fn pressure_table(&self) -> &'static str {
+        match self {
+            WettingModel::Adhesion(_) => {
+                "gradient_form = \"consistent\"\nclip_negative = false\ntolerance = 1e-3\n"
+            }
+            _ => "",
+        }
+    }
+
     /// Potential radius r_e^st [l0] of the models that have one.
     pub fn re_st(&self) -> Option<f64> {
         match self {
