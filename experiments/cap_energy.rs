@@ -17,6 +17,7 @@
 //! paper's drop; 7 s; R = 14: 40 s). `--areas` also prints the lattice's effective areas over
 //! the continuum cap's of volume N.
 use nureru::models::surface_tension::kondo2007::{PotentialConstants, phi};
+use nureru::models::surface_tension::virtual_work::lattice_cap_at;
 use nureru::particles::Vec3;
 use std::f64::consts::PI;
 
@@ -40,7 +41,7 @@ fn main() {
         let theta = t as f64;
         let (mut e_c, mut a_sl) = (0.0, 0.0);
         for (k, (dx, dy)) in offsets().into_iter().enumerate() {
-            let liquid = cap(theta, radius, dx, dy);
+            let liquid = lattice_cap_at(theta, radius, (dx, dy));
             let (ll, ls) = sums(&liquid);
             let n = liquid.len() as f64;
             let (e, a) = (0.5 * c_ll * phi_b * n - c_ll * ll, c_ll * ls / 2.0);
@@ -95,30 +96,6 @@ fn offsets() -> Vec<(f64, f64)> {
     q.iter()
         .flat_map(|&x| q.iter().map(move |&y| (x, y)))
         .collect()
-}
-
-/// Lattice points k ≥ 0 inside the cap of angle `theta_deg` with the volume of a hemisphere
-/// of radius `radius` [l0], its axis at (dx, dy), on the wall plane z = −½ (the cells of
-/// `virtual_work::lattice_cap`, whose axis is at the origin).
-fn cap(theta_deg: f64, radius: f64, dx: f64, dy: f64) -> Vec<Vec3> {
-    let volume = 2.0 / 3.0 * PI * radius.powi(3);
-    let t = theta_deg.to_radians();
-    let rc = (volume / (PI / 3.0 * (2.0 + t.cos()) * (1.0 - t.cos()).powi(2))).cbrt();
-    let centre = Vec3::new(dx, dy, -0.5 - rc * t.cos());
-    let n = rc.ceil() as i64 + 2;
-    let top = (centre.z + rc).ceil() as i64;
-    let mut pos = Vec::new();
-    for k in 0..=top {
-        for j in -n..=n {
-            for i in -n..=n {
-                let p = Vec3::new(i as f64, j as f64, k as f64);
-                if (p - centre).norm() < rc {
-                    pos.push(p);
-                }
-            }
-        }
-    }
-    pos
 }
 
 /// (Σ over liquid pairs of φ, Σ over liquid–plate pairs of φ) for `liquid` on the plate of

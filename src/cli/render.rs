@@ -29,13 +29,7 @@ pub struct RenderArgs {
 
 /// `--view`: one of the names of [`View::ALL`].
 fn parse_view(s: &str) -> Result<View, String> {
-    View::ALL
-        .into_iter()
-        .find(|v| v.name() == s)
-        .ok_or_else(|| {
-            let names: Vec<&str> = View::ALL.iter().map(|v| v.name()).collect();
-            format!("unknown view `{s}`; known: {}", names.join(", "))
-        })
+    super::parse_named(s, &View::ALL, View::name, "view")
 }
 
 impl RenderArgs {

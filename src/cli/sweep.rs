@@ -44,13 +44,7 @@ pub struct SweepArgs {
 
 /// `--start`: one of [`Start::ALL`] by name.
 fn parse_start(s: &str) -> Result<Start, String> {
-    Start::ALL
-        .into_iter()
-        .find(|v| v.name() == s)
-        .ok_or_else(|| {
-            let names: Vec<&str> = Start::ALL.iter().map(|v| v.name()).collect();
-            format!("unknown start `{s}`; known: {}", names.join(", "))
-        })
+    super::parse_named(s, &Start::ALL, Start::name, "start")
 }
 
 impl SweepArgs {

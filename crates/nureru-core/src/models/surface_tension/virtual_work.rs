@@ -72,12 +72,18 @@ pub struct CapOnPlate {
 /// Each point is the centre of an l0³ cell, so the count is the volume. (docs/method.md §11.4 puts
 /// the base plane at k = 0, which adds half a layer: 22 % more particles at 30°.)
 pub fn lattice_cap(theta_deg: f64, radius: f64) -> Vec<Vec3> {
+    lattice_cap_at(theta_deg, radius, (0.0, 0.0))
+}
+
+/// [`lattice_cap`] with the cap's axis at `(x, y)` [l0] instead of the origin: another cut of
+/// the lattice's terraces (`experiments/cap_energy.rs` averages over them).
+pub fn lattice_cap_at(theta_deg: f64, radius: f64, (x, y): (f64, f64)) -> Vec<Vec3> {
     let volume = 2.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
     let t = theta_deg.to_radians();
     let shape = std::f64::consts::PI / 3.0 * (2.0 + t.cos()) * (1.0 - t.cos()).powi(2);
     let rc = (volume / shape).cbrt();
-    let centre = Vec3::new(0.0, 0.0, -0.5 - rc * t.cos());
-    let n = rc.ceil() as i64 + 1;
+    let centre = Vec3::new(x, y, -0.5 - rc * t.cos());
+    let n = rc.ceil() as i64 + 1 + (x.abs().max(y.abs()).ceil() as i64);
     let top = (centre.z + rc).ceil() as i64;
     let mut pos = Vec::new();
     for k in 0..=top {
