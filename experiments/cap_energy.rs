@@ -16,7 +16,7 @@
 //! `cargo run --release --example cap_energy -- [R] [--areas]` (R = 10 l0 by default, the
 //! paper's drop; 7 s; R = 14: 40 s). `--areas` also prints the lattice's effective areas over
 //! the continuum cap's of volume N.
-use nureru::models::surface_tension::kondo2007::{PotentialConstants, phi};
+use nureru::models::surface_tension::kondo2007::{PotentialConstants, bulk_phi_sum, phi};
 use nureru::models::surface_tension::virtual_work::lattice_cap_at;
 use nureru::particles::Vec3;
 use std::f64::consts::PI;
@@ -30,7 +30,7 @@ fn main() {
         .unwrap_or(10.0);
     let areas = std::env::args().any(|a| a == "--areas");
     let c_ll = PotentialConstants::compute(1.0, RE).kondo_c_ll(1.0, 1.0);
-    let phi_b: f64 = neighbourhood(4).map(|p| phi(p.norm(), 1.0, RE)).sum();
+    let phi_b = bulk_phi_sum(1.0, RE);
     println!("R = {radius} l0, C_ll = {c_ll:.5} gamma_l / l0^2, Phi_b = {phi_b:.4}");
     // (θ, mean E_c / N^{2/3}, mean A_sl,eff / N^{2/3}) of every cap angle.
     let mut caps = Vec::new();
@@ -77,17 +77,6 @@ fn main() {
         );
     }
     println!("largest |error|: {worst:.1} deg over 30-150, {worst_end:.1} deg at 20 and 160");
-}
-
-/// Lattice offsets within `n` of the origin, the origin excluded.
-fn neighbourhood(n: i64) -> impl Iterator<Item = Vec3> {
-    (-n..=n).flat_map(move |k| {
-        (-n..=n).flat_map(move |j| {
-            (-n..=n)
-                .filter(move |&i| (i, j, k) != (0, 0, 0))
-                .map(move |i| Vec3::new(i as f64, j as f64, k as f64))
-        })
-    })
 }
 
 /// Lateral offsets of the cap's axis over the plate's cell [l0].
@@ -148,7 +137,7 @@ fn vertex<'a>(points: impl Iterator<Item = &'a (f64, f64)>) -> f64 {
 
 /// (A_lg, A_sl) of the spherical cap of volume `v` and contact angle `t` [rad].
 fn cap_areas(v: f64, t: f64) -> (f64, f64) {
-    let r = (3.0 * v / (PI * (2.0 + t.cos()) * (1.0 - t.cos()).powi(2))).cbrt();
+    let r = nureru::cap::cap_radius(v, t);
     (
         2.0 * PI * r * r * (1.0 - t.cos()),
         PI * r * r * t.sin().powi(2),

@@ -24,7 +24,7 @@
 //! on the plate), and a contrast calibration K (below K = 1 a hydrophilic solid out-binds the
 //! liquid itself).
 
-use super::kondo2007::{PotentialConstants, g, lattice, pair_force, phi};
+use super::kondo2007::{PotentialConstants, bulk_phi_sum, g, pair_force, phi};
 use crate::models::{SurfaceContext, SurfaceForce, SurfaceReport};
 use crate::operators::Cloud;
 use crate::particles::{Kind, Vec3};
@@ -78,10 +78,7 @@ impl AdhesionForce {
     /// `w_a_by_id[id]` [N/m] of every particle (liquid entries are ignored).
     pub fn new(gamma_l: f64, w_a_by_id: &[f64], l0: f64, re: f64) -> Self {
         let c_ll = PotentialConstants::compute(l0, re).kondo_c_ll(gamma_l, l0);
-        let phi_bulk = lattice(l0, re, |_, _, _| true)
-            .iter()
-            .map(|p| phi(p.norm(), l0, re))
-            .sum();
+        let phi_bulk = bulk_phi_sum(l0, re);
         Self {
             c_ll,
             // C_ls / C_ll = W_a / (2 γ_l): at most 1 on a partially wetting solid.

@@ -41,6 +41,15 @@ pub(crate) fn lattice(l0: f64, re: f64, keep: impl Fn(i64, i64, i64) -> bool) ->
     out
 }
 
+/// `Σ_j φ(r_ij)` over the full lattice neighbourhood of a particle [m³]: a bulk particle's
+/// potential sum, the zero of the surface energy the potential implies.
+pub fn bulk_phi_sum(l0: f64, re: f64) -> f64 {
+    lattice(l0, re, |_, _, _| true)
+        .iter()
+        .map(|p| phi(p.norm(), l0, re))
+        .sum()
+}
+
 /// `Σ_j g(r_ij) e_ij` for particle i at the origin over the given neighbour offsets.
 pub fn cohesive_sum(offsets: &[Vec3], l0: f64, re: f64) -> Vec3 {
     offsets
