@@ -44,7 +44,7 @@ pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
     let liquid = sc.liquid();
     let g = n.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
     let mut out = Vec::new();
-    let (u, why) = match n.velocity_scale {
+    let (mut u, mut why) = match n.velocity_scale {
         Some(u) => (u, format!("numerics.velocity_scale = {u} m/s")),
         None => {
             let u = (2.0 * g * fluid_height).sqrt();
@@ -54,6 +54,17 @@ pub fn limits(sc: &Scenario, fluid_height: f64) -> Vec<Limit> {
             )
         }
     };
+    // A moving boundary carries the liquid next to it at its own speed.
+    let wall = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if let Some((i, w)) = (sc.geometry.iter().map(|g| wall(g.velocity())).enumerate())
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .filter(|(_, w)| *w > u)
+    {
+        (u, why) = (
+            w,
+            format!("U = {w} m/s, the speed of geometry[{i}].velocity"),
+        );
+    }
     if u > 0.0 {
         out.push(Limit {
             name: "Courant",

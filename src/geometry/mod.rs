@@ -26,6 +26,8 @@ pub struct Built {
     pub solid: Vec<(Vec3, Kind)>,
     /// The `[[geometry]]` entry each solid particle comes from (same order as `solid`).
     pub solid_shape: Vec<usize>,
+    /// Prescribed velocity of each solid particle, its shape's (empty when none moves).
+    pub solid_velocity: Vec<Vec3>,
     /// Lower corner of the domain.
     pub domain_min: Vec3,
     /// Upper corner of the domain.
@@ -396,11 +398,20 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
         }
     }
     let fluid: Vec<Vec3> = fluid_keys.iter().map(|(k, _)| at(*k, l0)).collect();
-    let all = fluid.iter().chain(solid.iter().map(|(p, _, _)| p));
+    let velocity: Vec<Vec3> = sc.geometry.iter().map(|g| v3(&g.velocity())).collect();
+    let moving = velocity.iter().any(|v| *v != Vec3::zeros());
+    // A moving solid's automatic domain covers where it will be at the scenario's end time.
+    let n = &sc.numerics;
+    let end = n.end_time.unwrap_or(n.steps.unwrap_or(0) as f64 * n.dt);
+    let travelled = solid.iter().map(|(p, _, g)| p + velocity[*g] * end);
+    let all = fluid
+        .iter()
+        .copied()
+        .chain(solid.iter().map(|(p, _, _)| *p));
     let (mut lo, mut hi) = (Vec3::repeat(f64::MAX), Vec3::repeat(f64::MIN));
-    for p in all {
-        lo = lo.inf(p);
-        hi = hi.sup(p);
+    for p in all.chain(travelled.filter(|_| moving)) {
+        lo = lo.inf(&p);
+        hi = hi.sup(&p);
     }
     let m = sc.domain.margin * l0;
     let domain_min = sc
@@ -413,6 +424,21 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
         .max
         .map(|a| v3(&a))
         .unwrap_or(hi + Vec3::repeat(m));
+    let outside = |p: &Vec3| (0..3).any(|a| p[a] < domain_min[a] || p[a] > domain_max[a]);
+    if let Some((p, _, g)) = solid
+        .iter()
+        .find(|(p, _, g)| outside(&(p + velocity[*g] * end)))
+    {
+        return Err((
+            format!("geometry[{g}].velocity"),
+            format!(
+                "this moving solid leaves the domain by t = {end:e} s (its particle at {:?} m \
+                 reaches {:?} m); enlarge [domain] or shorten the run",
+                p.as_slice(),
+                (p + velocity[*g] * end).as_slice()
+            ),
+        ));
+    }
     if (0..3).any(|a| lo[a] < domain_min[a] || hi[a] > domain_max[a]) {
         return Err((
             "domain".into(),
@@ -426,6 +452,10 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     Ok(Built {
         fluid,
         solid_shape: solid.iter().map(|s| s.2).collect(),
+        solid_velocity: match moving {
+            true => solid.iter().map(|s| velocity[s.2]).collect(),
+            false => Vec::new(),
+        },
         solid: solid.into_iter().map(|(p, k, _)| (p, k)).collect(),
         domain_min,
         domain_max,

@@ -47,7 +47,11 @@ const TOP: &[Name] = &[
 ];
 
 /// Files of `frames/` (`run::Frames`).
-const FRAMES: &[Name] = &[Name::Exact("solid.vtu"), Name::Numbered("fluid_", ".vtu")];
+const FRAMES: &[Name] = &[
+    Name::Exact("solid.vtu"),
+    Name::Numbered("solid_", ".vtu"),
+    Name::Numbered("fluid_", ".vtu"),
+];
 
 /// Files of `plots/` (`plot::plot_run`).
 const PLOTS: &[Name] = &[

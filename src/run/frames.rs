@@ -1,5 +1,6 @@
-//! The frame writer of a run: `frames/solid.vtu`, `frames/fluid_NNNNNN.vtu`, `run.pvd`
-//! and, with `[output.mesh]`, `meshes/`.
+//! The frame writer of a run: `frames/solid.vtu` (`frames/solid_NNNNNN.vtu` per frame when
+//! a boundary moves), `frames/fluid_NNNNNN.vtu`, `run.pvd` and, with `[output.mesh]`,
+//! `meshes/`.
 
 use super::{RunError, write_err};
 use crate::io::{pvd::PvdWriter, vtu};
@@ -7,7 +8,8 @@ use crate::scenario::OutputSpec;
 use crate::step::Simulation;
 use std::path::{Path, PathBuf};
 
-/// Frame writer: `frames/solid.vtu` once, `frames/fluid_NNNNNN.vtu` per frame, `run.pvd`.
+/// Frame writer: `frames/solid.vtu` once (or per frame when a boundary moves),
+/// `frames/fluid_NNNNNN.vtu` per frame, `run.pvd`.
 pub(super) struct Frames {
     dir: PathBuf,
     pvd: PvdWriter,
@@ -22,26 +24,9 @@ pub(super) struct Frames {
 
 impl Frames {
     pub(super) fn new(dir: &Path, sim: &Simulation, out: &OutputSpec) -> Result<Self, RunError> {
-        let nf = sim.particles.n_fluid();
-        let p = &sim.particles;
-        let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
-        let kind: Vec<i32> = p.kind[nf..].iter().map(|k| k.code()).collect();
-        let id: Vec<i32> = p.id[nf..].iter().map(|&i| i as i32).collect();
-        vtu::write_vtu_with_level(
-            &dir.join("frames/solid.vtu"),
-            &pts,
-            &[
-                vtu::Field {
-                    name: "kind",
-                    data: vtu::FieldData::Int(&kind),
-                },
-                vtu::Field {
-                    name: "id",
-                    data: vtu::FieldData::Int(&id),
-                },
-            ],
-            out.zlib_level,
-        )?;
+        if !sim.boundaries_move() {
+            write_solid(&dir.join("frames/solid.vtu"), sim, out.zlib_level)?;
+        }
         Ok(Self {
             dir: dir.to_path_buf(),
             pvd: PvdWriter::new(dir.join("run.pvd")),
@@ -135,9 +120,36 @@ impl Frames {
             self.write_mesh(&pts, params, *l0, &name)?;
         }
         self.pvd.push(sim.time, name, 0)?;
-        self.pvd.push(sim.time, "frames/solid.vtu", 1)?;
+        if sim.boundaries_move() {
+            let solid = format!("frames/solid_{:06}.vtu", self.count);
+            write_solid(&self.dir.join(&solid), sim, level)?;
+            self.pvd.push(sim.time, solid, 1)?;
+        } else {
+            self.pvd.push(sim.time, "frames/solid.vtu", 1)?;
+        }
         self.count += 1;
         self.last = Some(sim.time);
         Ok(())
     }
+}
+
+/// The solid particles (kind, id) at their current positions.
+fn write_solid(path: &Path, sim: &Simulation, level: u32) -> Result<(), RunError> {
+    let nf = sim.particles.n_fluid();
+    let p = &sim.particles;
+    let pts: Vec<[f64; 3]> = p.pos[nf..].iter().map(|x| [x.x, x.y, x.z]).collect();
+    let kind: Vec<i32> = p.kind[nf..].iter().map(|k| k.code()).collect();
+    let id: Vec<i32> = p.id[nf..].iter().map(|&i| i as i32).collect();
+    let fields = [
+        vtu::Field {
+            name: "kind",
+            data: vtu::FieldData::Int(&kind),
+        },
+        vtu::Field {
+            name: "id",
+            data: vtu::FieldData::Int(&id),
+        },
+    ];
+    vtu::write_vtu_with_level(path, &pts, &fields, level)?;
+    Ok(())
 }

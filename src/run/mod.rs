@@ -205,7 +205,7 @@ pub fn run(mut sc: Scenario, opts: &RunOptions) -> Result<RunOutcome, RunError> 
             Err(e) => {
                 status = "diverged";
                 message = Some(match &e {
-                    SimError::Diverged { .. } => format!(
+                    SimError::Diverged { .. } | SimError::BoundaryLeft { .. } => format!(
                         "{e}; the last good frame (t = {:.6e} s) was written",
                         sim.time
                     ),

@@ -36,6 +36,7 @@ pub fn simulation(sc: &Scenario) -> Result<Simulation, (String, String)> {
     Simulation::new(Setup {
         fluid: built.fluid,
         solid: built.solid,
+        solid_velocity: built.solid_velocity,
         domain: (built.domain_min, built.domain_max),
         radii,
         liquid: sc.liquid(),

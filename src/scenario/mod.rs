@@ -214,6 +214,10 @@ pub enum Geometry {
         /// Optional tilt.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         rotate: Option<Rotation>,
+        /// Prescribed velocity of the whole plate [m/s] (default: at rest): it translates
+        /// with it, a moving wall for the liquid (docs/method.md §2.1).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        velocity: Option<[f64; 3]>,
         /// The plate's material (default: `wetting.solid`); only the `adhesion` model wets
         /// each solid by its own material.
         #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -237,6 +241,10 @@ pub enum Geometry {
         /// Optional tilt.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         rotate: Option<Rotation>,
+        /// Prescribed velocity of the whole tank [m/s] (default: at rest): it translates
+        /// with it, a moving wall for the liquid (docs/method.md §2.1).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        velocity: Option<[f64; 3]>,
         /// The tank's material (default: `wetting.solid`), as for a plate.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         material: Option<String>,
@@ -244,6 +252,17 @@ pub enum Geometry {
 }
 
 impl Geometry {
+    /// The prescribed velocity of a solid shape [m/s] (zero for fluid shapes and solids at
+    /// rest).
+    pub fn velocity(&self) -> [f64; 3] {
+        match self {
+            Geometry::Plate { velocity, .. } | Geometry::Tank { velocity, .. } => {
+                velocity.unwrap_or([0.0; 3])
+            }
+            _ => [0.0; 3],
+        }
+    }
+
     /// The material a solid shape names (None for fluid shapes and solids without one).
     pub fn material(&self) -> Option<&str> {
         match self {

@@ -325,6 +325,7 @@ pub fn validate(sc: &Scenario) -> Check {
                     return Err((format!("{key}.wall_layers"), "must be ≥ 1".into()));
                 }
                 check_rotation(&key, rotate)?;
+                finite3(&format!("{key}.velocity"), &g.velocity())?;
             }
             Geometry::Tank {
                 min,
@@ -338,6 +339,7 @@ pub fn validate(sc: &Scenario) -> Check {
                     return Err((format!("{key}.wall_layers"), "must be ≥ 1".into()));
                 }
                 check_rotation(&key, rotate)?;
+                finite3(&format!("{key}.velocity"), &g.velocity())?;
             }
         }
     }

@@ -18,6 +18,7 @@ use std::time::Instant;
 
 mod consistent;
 mod guard;
+mod motion;
 mod neighbours;
 mod pressure;
 mod setup;
@@ -65,6 +66,8 @@ pub struct Simulation {
     /// Outward unit normal of each solid particle (zero for fluid), for the consistent
     /// projection's wall term.
     solid_normal: Vec<Vec3>,
+    /// Some solid has a prescribed velocity: the solids move each step (`motion.rs`).
+    moving: bool,
 }
 
 impl Simulation {
@@ -74,6 +77,7 @@ impl Simulation {
         let Setup {
             fluid,
             solid,
+            solid_velocity,
             domain,
             radii,
             liquid,
@@ -82,7 +86,11 @@ impl Simulation {
         } = setup;
         let size = fluid.len() + solid.len();
         crate::interrupt::check(size, "building the particle store")?;
-        let particles = Particles::new(&fluid, &solid);
+        let mut particles = Particles::new(&fluid, &solid);
+        if !solid_velocity.is_empty() {
+            particles.vel[fluid.len()..].copy_from_slice(&solid_velocity);
+        }
+        let moving = solid_velocity.iter().any(|v| *v != Vec3::zeros());
         // Cells sized for the Verlet candidates' radius: their search scans two cells each side.
         let r_list = radii.max() + settings.neighbour_skin * radii.l0;
         let grid = CellGrid::new(domain.0, domain.1, r_list);
@@ -105,6 +113,7 @@ impl Simulation {
             slot_of: vec![NO_ROW; particles.len()],
             row_of: vec![NO_ROW; particles.len()],
             solid_normal: Vec::new(),
+            moving,
             settings,
             radii,
             grid,
@@ -268,12 +277,16 @@ impl Simulation {
         dt: f64,
     ) -> Result<StepStats, SimError> {
         let nf = self.particles.n_fluid();
-        if let Err(e) = self.check_state(dt) {
+        if let Err(e) = self
+            .check_state(dt)
+            .and_then(|_| self.boundaries_stay_inside(dt))
+        {
             self.particles.pos[..nf].copy_from_slice(&saved.0);
             self.particles.vel[..nf].copy_from_slice(&saved.1);
             self.particles.press = saved.2;
             return Err(e);
         }
+        self.move_boundaries(dt);
         st.removed = self.remove_escaped();
         self.removed += st.removed;
         self.time += dt;

@@ -25,7 +25,8 @@ impl Simulation {
             || self.particles.pos[..nf]
                 .par_iter()
                 .zip(&c.ref_pos)
-                .any(|(p, q)| (p - q).norm_squared() >= half_skin * half_skin);
+                .any(|(p, q)| (p - q).norm_squared() >= half_skin * half_skin)
+            || c.solid_shift >= half_skin;
         if stale {
             self.rebuild_neighbours();
         }
@@ -75,6 +76,9 @@ impl Simulation {
             fluid_bins = Bins::build(&self.grid, &self.particles.pos, 0..nf);
             self.candidates.sorted_at = Some(self.steps);
         }
+        if self.moving {
+            self.refresh_moving_solids();
+        }
         let skin = self.settings.neighbour_skin * self.radii.l0;
         let r2 = (self.radii.max() + skin).powi(2);
         let bins = [&fluid_bins, &self.solid_bins];
@@ -104,6 +108,22 @@ impl Simulation {
     }
 }
 
+impl Simulation {
+    /// What the cell search assumes of static solids, renewed for moving ones (`motion.rs`):
+    /// their bins, the walls' solid neighbours (two boundaries may move against each
+    /// other) and the consistent projection's wall normals.
+    fn refresh_moving_solids(&mut self) {
+        let (nf, n) = (self.particles.n_fluid(), self.particles.len());
+        self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
+        self.candidates.solid = StaticLists::default();
+        self.candidates.solid_shift = 0.0;
+        if !self.solid_normal.is_empty() {
+            self.solid_normal =
+                super::consistent::solid_normals(&self.particles, self.radii.grad.re);
+        }
+    }
+}
+
 /// Which particles are wall particles listed by one of the first `n_fluid` query slots.
 fn walls_in_lists(nl: &NeighborLists, n_fluid: usize, kind: &[Kind]) -> Vec<bool> {
     let mut reach = vec![false; kind.len()];
@@ -130,6 +150,8 @@ pub(super) struct Candidates {
     pub(super) rebuilds: u64,
     /// Exact solid neighbours of the walls that have come within reach of the liquid.
     pub(super) solid: StaticLists,
+    /// Largest distance a moving solid has travelled since the cell search [m].
+    pub(super) solid_shift: f64,
 }
 
 /// The exact (near, far) solid neighbours of wall particles, listed once per wall.
@@ -253,6 +275,7 @@ mod tests {
                 viscosity: 1.0e-3,
                 surface_tension: 0.0728,
             },
+            solid_velocity: Vec::new(),
             settings: StepSettings {
                 dt: 1.5e-5,
                 gravity: Vec3::new(0.0, 0.0, -9.81),

@@ -30,6 +30,9 @@ pub struct Setup {
     pub fluid: Vec<Vec3>,
     /// Initial solid positions with their kind (wall or dummy).
     pub solid: Vec<(Vec3, Kind)>,
+    /// Prescribed velocity of each solid particle [m/s] (same order as `solid`; empty: every
+    /// solid at rest). A solid with a velocity translates with it (docs/method.md §2.1).
+    pub solid_velocity: Vec<Vec3>,
     /// Lower and upper corner of the domain: fluid particles leaving it are removed.
     pub domain: (Vec3, Vec3),
     /// Radii and lattice constants.

@@ -15,6 +15,18 @@ pub enum SimError {
         /// What was wrong.
         reason: String,
     },
+    /// A moving boundary (a solid with a prescribed velocity) reached the domain's edge.
+    #[error(
+        "a moving boundary left the domain at step {step} (t = {time:.6e} s): solid particle id {particle} would leave it; enlarge [domain] or shorten the run"
+    )]
+    BoundaryLeft {
+        /// Step that would have moved it out.
+        step: u64,
+        /// Simulated time at its start.
+        time: f64,
+        /// Persistent id of the first solid particle outside.
+        particle: u32,
+    },
     /// Every fluid particle has left the domain.
     #[error("no fluid particle left in the domain at step {0}")]
     NoFluid(u64),
