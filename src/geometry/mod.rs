@@ -425,9 +425,10 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
         .map(|a| v3(&a))
         .unwrap_or(hi + Vec3::repeat(m));
     let outside = |p: &Vec3| (0..3).any(|a| p[a] < domain_min[a] || p[a] > domain_max[a]);
-    if let Some((p, _, g)) = solid
-        .iter()
-        .find(|(p, _, g)| outside(&(p + velocity[*g] * end)))
+    let leaves = |(p, _, g): &&(Vec3, Kind, usize)| {
+        velocity[*g] != Vec3::zeros() && outside(&(p + velocity[*g] * end))
+    };
+    if let Some((p, _, g)) = solid.iter().find(leaves)
     {
         return Err((
             format!("geometry[{g}].velocity"),
