@@ -428,8 +428,7 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     let leaves = |(p, _, g): &&(Vec3, Kind, usize)| {
         velocity[*g] != Vec3::zeros() && outside(&(p + velocity[*g] * end))
     };
-    if let Some((p, _, g)) = solid.iter().find(leaves)
-    {
+    if let Some((p, _, g)) = solid.iter().find(leaves) {
         return Err((
             format!("geometry[{g}].velocity"),
             format!(

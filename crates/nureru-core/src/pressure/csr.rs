@@ -31,8 +31,10 @@ impl Csr {
         self.val.len()
     }
     /// Join row blocks built apart (each: row lengths, columns, values), in order; the
-    /// entries are copied block by block in parallel.
-    pub fn from_blocks(blocks: &[(Vec<u32>, Vec<u32>, Vec<f64>)]) -> Self {
+    /// entries are copied block by block in parallel, and each block is freed once copied, so
+    /// the blocks and the joined matrix are not held in full at once (at 970,000 particles
+    /// the matrix is 725 MB; docs/performance.md).
+    pub fn from_blocks(blocks: Vec<(Vec<u32>, Vec<u32>, Vec<f64>)>) -> Self {
         let n: usize = blocks.iter().map(|b| b.0.len()).sum();
         let nnz: usize = blocks.iter().map(|b| b.1.len()).sum();
         let mut row_ptr = Vec::with_capacity(n + 1);
@@ -43,16 +45,18 @@ impl Csr {
         let (mut col, mut val) = (vec![0u32; nnz], vec![0.0; nnz]);
         let (mut cs, mut vs) = (col.as_mut_slice(), val.as_mut_slice());
         let mut dest = Vec::with_capacity(blocks.len());
-        for b in blocks {
+        for b in &blocks {
             let (c, c_rest) = cs.split_at_mut(b.1.len());
             let (v, v_rest) = vs.split_at_mut(b.2.len());
             dest.push((c, v));
             (cs, vs) = (c_rest, v_rest);
         }
-        dest.into_par_iter().zip(blocks).for_each(|((c, v), b)| {
-            c.copy_from_slice(&b.1);
-            v.copy_from_slice(&b.2);
-        });
+        dest.into_par_iter()
+            .zip(blocks)
+            .for_each(|((c, v), (_, bc, bv))| {
+                c.copy_from_slice(&bc);
+                v.copy_from_slice(&bv);
+            });
         Csr { row_ptr, col, val }
     }
 
@@ -157,7 +161,7 @@ mod tests {
                 (lens, cols, vals)
             })
             .collect();
-        let (a, b) = (Csr::from_rows(&rows), Csr::from_blocks(&blocks));
+        let (a, b) = (Csr::from_rows(&rows), Csr::from_blocks(blocks));
         assert_eq!(a.n(), 1000);
         assert!(a.nnz() > 2500, "{} entries", a.nnz());
         assert_eq!((&a.row_ptr, &a.col), (&b.row_ptr, &b.col));

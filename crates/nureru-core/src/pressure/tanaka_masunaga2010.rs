@@ -117,6 +117,6 @@ pub fn assemble<'a>(
         .collect();
     let b = parts.iter().flat_map(|p| &p.3).copied().collect();
     let blocks: Vec<_> = parts.into_iter().map(|(l, c, v, _)| (l, c, v)).collect();
-    let a = Csr::from_blocks(&blocks);
+    let a = Csr::from_blocks(blocks);
     (a, b)
 }
