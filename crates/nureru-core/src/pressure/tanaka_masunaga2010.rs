@@ -112,6 +112,10 @@ pub fn assemble<'a>(
                     + gamma * src.rho / (src.dt * src.dt) * (src.n0 - row.n_k) / src.n0;
                 rhs.push(-s / coef);
             }
+            // The bound counts dummy and Dirichlet neighbours too: give the excess back
+            // before the blocks are joined (their sum is the assembly's peak).
+            cols.shrink_to_fit();
+            vals.shrink_to_fit();
             (lens, cols, vals, rhs)
         })
         .collect();
