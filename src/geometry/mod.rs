@@ -399,17 +399,21 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     }
     let fluid: Vec<Vec3> = fluid_keys.iter().map(|(k, _)| at(*k, l0)).collect();
     let velocity: Vec<Vec3> = sc.geometry.iter().map(|g| v3(&g.velocity())).collect();
-    let moving = velocity.iter().any(|v| *v != Vec3::zeros());
     // A moving solid's automatic domain covers where it will be at the scenario's end time.
     let n = &sc.numerics;
     let end = n.end_time.unwrap_or(n.steps.unwrap_or(0) as f64 * n.dt);
-    let travelled = solid.iter().map(|(p, _, g)| p + velocity[*g] * end);
+    let moving: Vec<&(Vec3, Kind, usize)> = solid
+        .iter()
+        .filter(|s| velocity[s.2] != Vec3::zeros())
+        .collect();
+    let at_end = |(p, _, g): &(Vec3, Kind, usize)| p + velocity[*g] * end;
     let all = fluid
         .iter()
         .copied()
-        .chain(solid.iter().map(|(p, _, _)| *p));
+        .chain(solid.iter().map(|(p, _, _)| *p))
+        .chain(moving.iter().map(|s| at_end(s)));
     let (mut lo, mut hi) = (Vec3::repeat(f64::MAX), Vec3::repeat(f64::MIN));
-    for p in all.chain(travelled.filter(|_| moving)) {
+    for p in all {
         lo = lo.inf(&p);
         hi = hi.sup(&p);
     }
@@ -425,17 +429,14 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
         .map(|a| v3(&a))
         .unwrap_or(hi + Vec3::repeat(m));
     let outside = |p: &Vec3| (0..3).any(|a| p[a] < domain_min[a] || p[a] > domain_max[a]);
-    let leaves = |(p, _, g): &&(Vec3, Kind, usize)| {
-        velocity[*g] != Vec3::zeros() && outside(&(p + velocity[*g] * end))
-    };
-    if let Some((p, _, g)) = solid.iter().find(leaves) {
+    if let Some(s) = moving.iter().find(|s| outside(&at_end(s))) {
         return Err((
-            format!("geometry[{g}].velocity"),
+            format!("geometry[{}].velocity", s.2),
             format!(
                 "this moving solid leaves the domain by t = {end:e} s (its particle at {:?} m \
                  reaches {:?} m); enlarge [domain] or shorten the run",
-                p.as_slice(),
-                (p + velocity[*g] * end).as_slice()
+                s.0.as_slice(),
+                at_end(s).as_slice()
             ),
         ));
     }
@@ -452,9 +453,10 @@ pub fn build(sc: &Scenario) -> Result<Built, (String, String)> {
     Ok(Built {
         fluid,
         solid_shape: solid.iter().map(|s| s.2).collect(),
-        solid_velocity: match moving {
-            true => solid.iter().map(|s| velocity[s.2]).collect(),
-            false => Vec::new(),
+        solid_velocity: if moving.is_empty() {
+            Vec::new()
+        } else {
+            solid.iter().map(|s| velocity[s.2]).collect()
         },
         solid: solid.into_iter().map(|(p, k, _)| (p, k)).collect(),
         domain_min,

@@ -5,7 +5,9 @@
 //! velocity: the viscous Laplacian (no slip), the collisions (relative approach) and the
 //! wetting models' pair forces (positions). Fixed solids (u_j = 0) never take this path.
 
+use super::neighbours::StaticLists;
 use super::{SimError, Simulation};
+use crate::neighbors::Bins;
 use rayon::prelude::*;
 
 impl Simulation {
@@ -50,5 +52,19 @@ impl Simulation {
             fastest = fastest.max(u.norm());
         }
         self.candidates.solid_shift += fastest * dt;
+    }
+
+    /// What the cell search (`neighbours.rs`) assumes of static solids, renewed for moving ones:
+    /// their bins, the walls' solid neighbours (two boundaries may move against each
+    /// other) and the consistent projection's wall normals.
+    pub(super) fn refresh_moving_solids(&mut self) {
+        let (nf, n) = (self.particles.n_fluid(), self.particles.len());
+        self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
+        self.candidates.solid = StaticLists::default();
+        self.candidates.solid_shift = 0.0;
+        if !self.solid_normal.is_empty() {
+            self.solid_normal =
+                super::consistent::solid_normals(&self.particles, self.radii.grad.re);
+        }
     }
 }

@@ -108,22 +108,6 @@ impl Simulation {
     }
 }
 
-impl Simulation {
-    /// What the cell search assumes of static solids, renewed for moving ones (`motion.rs`):
-    /// their bins, the walls' solid neighbours (two boundaries may move against each
-    /// other) and the consistent projection's wall normals.
-    fn refresh_moving_solids(&mut self) {
-        let (nf, n) = (self.particles.n_fluid(), self.particles.len());
-        self.solid_bins = Bins::build(&self.grid, &self.particles.pos, nf..n);
-        self.candidates.solid = StaticLists::default();
-        self.candidates.solid_shift = 0.0;
-        if !self.solid_normal.is_empty() {
-            self.solid_normal =
-                super::consistent::solid_normals(&self.particles, self.radii.grad.re);
-        }
-    }
-}
-
 /// Which particles are wall particles listed by one of the first `n_fluid` query slots.
 fn walls_in_lists(nl: &NeighborLists, n_fluid: usize, kind: &[Kind]) -> Vec<bool> {
     let mut reach = vec![false; kind.len()];
